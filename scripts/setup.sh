@@ -1,0 +1,58 @@
+#!/usr/bin/env bash
+# Set-up for a fresh machine: makes sure a SUMO >= 1.28 can be found and that the
+# project's .venv holds the Python packages the comparison tests and benchmarks use.
+#
+# SUMO is looked for as tat-sumo itself looks for it: $SUMO_HOME/bin, PATH, .venv.
+# When none of version >= 1.28 is found, PyPI's eclipse-sumo==1.28.0 (sumo, netconvert,
+# netgenerate and the tools, no apt needed) is installed into .venv. traci, sumolib and
+# libsumo of the same version are always installed there (sumolib checks `net info`,
+# traci and libsumo are what `bench traci` compares against).
+set -euo pipefail
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+venv="$root/.venv"
+SUMO_PYPI_VERSION=1.28.0
+
+version_ok() { # $1 = path of a sumo binary
+  local v
+  v=$("$1" --version 2>/dev/null | head -n1 | grep -oE '[0-9]+[._][0-9]+[._][0-9]+' | head -n1 | tr _ .) || return 1
+  [[ -n $v ]] || return 1
+  local IFS=.; read -r a b _ <<<"$v"
+  (( a > 1 || (a == 1 && b >= 28) ))
+}
+
+found=""
+if [[ -n ${SUMO_HOME:-} && -x $SUMO_HOME/bin/sumo ]] && version_ok "$SUMO_HOME/bin/sumo"; then
+  found="$SUMO_HOME/bin/sumo"
+elif command -v sumo >/dev/null 2>&1 && version_ok "$(command -v sumo)"; then
+  found=$(command -v sumo)
+else
+  for s in "$venv"/lib/python3*/site-packages/sumo/bin/sumo; do
+    if [[ -x $s ]] && version_ok "$s"; then found=$s; fi
+  done
+fi
+
+if [[ ! -x $venv/bin/python ]]; then
+  python3 -m venv "$venv"
+fi
+pkgs=("traci==$SUMO_PYPI_VERSION" "sumolib==$SUMO_PYPI_VERSION" "libsumo==$SUMO_PYPI_VERSION")
+[[ -z $found ]] && pkgs+=("eclipse-sumo==$SUMO_PYPI_VERSION")
+missing=()
+for p in "${pkgs[@]}"; do
+  name=${p%%==*}
+  "$venv/bin/python" -m pip show -q "$name" >/dev/null 2>&1 || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  echo "setup: installing ${missing[*]} into $venv" >&2
+  "$venv/bin/python" -m pip install --disable-pip-version-check -q "${missing[@]}"
+fi
+if [[ -z $found ]]; then
+  for s in "$venv"/lib/python3*/site-packages/sumo/bin/sumo; do
+    if [[ -x $s ]] && version_ok "$s"; then found=$s; fi
+  done
+fi
+if [[ -z $found ]]; then
+  echo "setup: no SUMO >= 1.28 after installing eclipse-sumo==$SUMO_PYPI_VERSION into $venv;" \
+       "install SUMO 1.28 and set SUMO_HOME" >&2
+  exit 1
+fi
+echo "setup: using $found ($("$found" --version | head -n1))" >&2

@@ -1,0 +1,28 @@
+//! tat-sumo: a closed-loop evaluation and training bench for end-to-end driving agents
+//! on SUMO. A TraCI client drives SUMO town networks step by step (20 Hz), sensors are
+//! synthesised from what SUMO simulates, an agent drives the ego through a PID
+//! controller and a vehicle model, and every route is scored with the CARLA
+//! leaderboard's metrics. See `DESIGN.md` in the shared folder for the data flow.
+//!
+//! Layout (arrows point down; a module uses only those above it):
+//! - [`units`], [`geom`]: unit newtypes; poses, polylines and frame conversions.
+//! - [`provision`]: where the project's files and SUMO live.
+//! - [`traci`]: the TraCI wire codec, an async connection, domains, subscriptions,
+//!   and the `sumo` launcher.
+//! - [`net`]: the road network read from any `.net.xml`, its spatial index and
+//!   lane-level routing; building the shipped towns.
+//! - [`scenario`]: route files (leaderboard XML), route generation, traffic demand.
+//! - [`cli`]: clap commands turning arguments into validated configs.
+//!
+//! Terminology (SUMO's): an *edge* is a directed road, a *lane* one of its lanes
+//! (`<edge>_<index>`, index 0 rightmost); *internal* edges (`:J_…`) are the paths
+//! through junction `J`; *crossing* and *walkingarea* edges carry pedestrians over and
+//! around junctions; a *connection* joins a lane to a lane through a junction.
+
+pub mod cli;
+pub mod geom;
+pub mod net;
+pub mod provision;
+pub mod scenario;
+pub mod traci;
+pub mod units;

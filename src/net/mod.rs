@@ -1,0 +1,1 @@
+//! The road network read from any SUMO `.net.xml`.

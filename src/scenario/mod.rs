@@ -1,0 +1,1 @@
+//! Route files, route generation and traffic demand.

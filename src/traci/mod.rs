@@ -1,0 +1,1 @@
+//! TraCI: the wire codec, an async connection over TCP, domains and subscriptions.

@@ -1,0 +1,3 @@
+//! The integration test binary: one module per area. Tests start a real `sumo`.
+
+mod util;
