@@ -1,1 +1,6 @@
-//! Route files, route generation and traffic demand.
+//! Scenarios: route files (the CARLA leaderboard's XML), route generation, and the
+//! traffic demand SUMO simulates around the ego.
+
+pub mod route_file;
+
+pub use route_file::{Coords, Keypoint, RouteFile, RouteFileError, RouteSpec};

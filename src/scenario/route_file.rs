@@ -1,0 +1,288 @@
+//! Route files in the CARLA leaderboard's XML.
+//!
+//! ```xml
+//! <routes>
+//!   <route id="0" town="town05">
+//!     <waypoint x="-26.67" y="-154.40" z="0.0" pitch="0.0" roll="0.0" yaw="85.0"/>
+//!     <waypoint x="23.33" y="-104.40" z="0.0" pitch="0.0" roll="0.0" yaw="85.0"/>
+//!   </route>
+//! </routes>
+//! ```
+//!
+//! Like the leaderboard's parser, only `x`, `y`, `z` of a waypoint are used; `yaw` is
+//! kept for information. Coordinates are the net's own frame (metres, ENU) unless the
+//! file is read with [`Coords::Carla`], which applies the net's `netOffset` and CARLA's
+//! flipped y (see [`crate::geom::carla_to_net`]). Files written here are in the net's
+//! frame with `yaw` as an ENU heading in degrees. Elements other than `route`,
+//! `waypoint` and `weather` are ignored, as the leaderboard ignores them.
+
+use crate::geom::{carla_to_net, Point2, Vector2};
+use std::collections::BTreeMap;
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+
+/// How a route file's coordinates are to be read.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Coords {
+    /// The net's own frame.
+    Net,
+    /// CARLA world coordinates of a net exported from CARLA: `netOffset` of that net.
+    Carla { net_offset: Vector2 },
+}
+
+/// One keypoint of a route, in the net's frame.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Keypoint {
+    pub x: f64,
+    pub y: f64,
+    pub z: f64,
+    /// Heading in degrees as written in the file (not used for planning).
+    pub yaw_deg: Option<f64>,
+}
+
+impl Keypoint {
+    pub fn xy(&self) -> Point2 {
+        Point2::new(self.x, self.y)
+    }
+}
+
+/// One `<route>`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct RouteSpec {
+    pub id: String,
+    pub town: String,
+    pub keypoints: Vec<Keypoint>,
+    /// `<weather>` attributes, kept verbatim (sorted by name).
+    pub weather: BTreeMap<String, String>,
+    /// Line of the `<route>` element in its file, for messages.
+    pub line: u32,
+}
+
+impl RouteSpec {
+    /// Sum of straight-line 3-D distances between consecutive keypoints, metres:
+    /// the leaderboard's `meta.route_length` (`compute_route_length` over the
+    /// keypoints, not the dense route).
+    pub fn keypoint_length(&self) -> f64 {
+        self.keypoints
+            .windows(2)
+            .map(|w| {
+                let (a, b) = (w[0], w[1]);
+                ((b.x - a.x).powi(2) + (b.y - a.y).powi(2) + (b.z - a.z).powi(2)).sqrt()
+            })
+            .sum()
+    }
+}
+
+/// A parsed route file.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct RouteFile {
+    /// Where it was read from, if from a file.
+    pub path: Option<PathBuf>,
+    pub routes: Vec<RouteSpec>,
+}
+
+/// A route file that cannot be used.
+#[derive(Debug, thiserror::Error)]
+pub enum RouteFileError {
+    #[error("{path}: {source}")]
+    Io { path: String, source: std::io::Error },
+    #[error("{path}:{line}:{col}: {msg}")]
+    Invalid { path: String, line: u32, col: u32, msg: String },
+}
+
+impl RouteFile {
+    /// Read a route file.
+    pub fn read(path: &Path, coords: Coords) -> Result<Self, RouteFileError> {
+        let text = std::fs::read_to_string(path)
+            .map_err(|source| RouteFileError::Io { path: path.display().to_string(), source })?;
+        let mut file = Self::parse(&text, &path.display().to_string(), coords)?;
+        file.path = Some(path.to_path_buf());
+        Ok(file)
+    }
+
+    /// Parse route-file text; `origin` names it in errors.
+    pub fn parse(text: &str, origin: &str, coords: Coords) -> Result<Self, RouteFileError> {
+        let invalid = |pos: roxmltree::TextPos, msg: String| RouteFileError::Invalid {
+            path: origin.to_string(),
+            line: pos.row,
+            col: pos.col,
+            msg,
+        };
+        let doc = roxmltree::Document::parse(text)
+            .map_err(|e| invalid(e.pos(), format!("not well-formed XML: {e}")))?;
+        let root = doc.root_element();
+        let pos = |n: roxmltree::Node| doc.text_pos_at(n.range().start);
+        if root.tag_name().name() != "routes" {
+            return Err(invalid(
+                pos(root),
+                format!("expected a <routes> root element, found <{}>", root.tag_name().name()),
+            ));
+        }
+        let mut routes = Vec::new();
+        let mut seen = std::collections::BTreeSet::new();
+        for r in root.children().filter(|n| n.is_element() && n.has_tag_name("route")) {
+            let id = r
+                .attribute("id")
+                .ok_or_else(|| invalid(pos(r), "<route>: missing attribute \"id\"".into()))?;
+            if !seen.insert(id.to_string()) {
+                return Err(invalid(pos(r), format!("<route id=\"{id}\">: duplicate route id")));
+            }
+            let town = r.attribute("town").unwrap_or("").to_string();
+            let mut keypoints = Vec::new();
+            let mut weather = BTreeMap::new();
+            for c in r.children().filter(|n| n.is_element()) {
+                match c.tag_name().name() {
+                    "waypoint" => {
+                        let num = |name: &str, required: bool| -> Result<Option<f64>, RouteFileError> {
+                            match c.attribute(name) {
+                                None if required => Err(invalid(
+                                    pos(c),
+                                    format!("<route id=\"{id}\"> <waypoint>: missing attribute \"{name}\""),
+                                )),
+                                None => Ok(None),
+                                Some(v) => match v.trim().parse::<f64>() {
+                                    Ok(x) if x.is_finite() => Ok(Some(x)),
+                                    _ => Err(invalid(
+                                        pos(c),
+                                        format!(
+                                            "<route id=\"{id}\"> <waypoint>: attribute \"{name}\": \
+                                             expected a finite number, found \"{v}\""
+                                        ),
+                                    )),
+                                },
+                            }
+                        };
+                        let (x, y) = (num("x", true)?.unwrap_or(0.0), num("y", true)?.unwrap_or(0.0));
+                        let z = num("z", false)?.unwrap_or(0.0);
+                        let yaw = num("yaw", false)?;
+                        let (p, yaw_deg) = match coords {
+                            Coords::Net => (Point2::new(x, y), yaw),
+                            // CARLA's yaw is clockwise in its left-handed frame.
+                            Coords::Carla { net_offset } => (carla_to_net(x, y, net_offset), yaw.map(|a| -a)),
+                        };
+                        keypoints.push(Keypoint { x: p.x, y: p.y, z, yaw_deg });
+                    }
+                    "weather" => {
+                        for a in c.attributes() {
+                            weather.insert(a.name().to_string(), a.value().to_string());
+                        }
+                    }
+                    _ => {}
+                }
+            }
+            if keypoints.len() < 2 {
+                return Err(invalid(
+                    pos(r),
+                    format!("<route id=\"{id}\">: expected at least 2 <waypoint>s, found {}", keypoints.len()),
+                ));
+            }
+            routes.push(RouteSpec { id: id.to_string(), town, keypoints, weather, line: pos(r).row });
+        }
+        if routes.is_empty() {
+            return Err(invalid(pos(root), "<routes>: expected at least one <route>".into()));
+        }
+        Ok(Self { path: None, routes })
+    }
+
+    /// The route with this id.
+    pub fn get(&self, id: &str) -> Option<&RouteSpec> {
+        self.routes.iter().find(|r| r.id == id)
+    }
+
+    /// The file as leaderboard XML, in the net's frame. Numbers are written with 3
+    /// decimals (millimetres), so a written file reads back to the same keypoints.
+    pub fn to_xml(&self) -> String {
+        let mut s = String::from("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<routes>\n");
+        for r in &self.routes {
+            let _ = writeln!(s, "  <route id=\"{}\" town=\"{}\">", escape(&r.id), escape(&r.town));
+            if !r.weather.is_empty() {
+                s.push_str("    <weather");
+                for (k, v) in &r.weather {
+                    let _ = write!(s, " {}=\"{}\"", escape(k), escape(v));
+                }
+                s.push_str("/>\n");
+            }
+            for k in &r.keypoints {
+                let _ = writeln!(
+                    s,
+                    "    <waypoint x=\"{:.3}\" y=\"{:.3}\" z=\"{:.3}\" pitch=\"0.0\" roll=\"0.0\" yaw=\"{:.3}\"/>",
+                    k.x,
+                    k.y,
+                    k.z,
+                    k.yaw_deg.unwrap_or(0.0)
+                );
+            }
+            s.push_str("  </route>\n");
+        }
+        s.push_str("</routes>\n");
+        s
+    }
+}
+
+fn escape(v: &str) -> String {
+    v.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;").replace('"', "&quot;")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const SAMPLE: &str = r#"<?xml version="1.0"?>
+<routes>
+  <route id="0" town="Town05">
+    <weather cloudiness="30" sun_altitude_angle="70"/>
+    <waypoint x="-26.672777" y="-154.399994" z="0.0" pitch="0.0" roll="0.0" yaw="85.000031"/>
+    <waypoint x="23.327223" y="-104.399994" z="0.0" pitch="0.0" roll="0.0" yaw="85.000031"/>
+  </route>
+  <route id="1" town="Town05">
+    <waypoint x="0" y="0"/>
+    <waypoint x="3" y="4"/>
+  </route>
+</routes>"#;
+
+    #[test]
+    fn reads_leaderboard_routes() {
+        let f = RouteFile::parse(SAMPLE, "sample.xml", Coords::Net).unwrap();
+        assert_eq!(f.routes.len(), 2);
+        assert_eq!(f.routes[0].id, "0");
+        assert_eq!(f.routes[0].keypoints[1].x, 23.327223);
+        assert_eq!(f.routes[0].weather["cloudiness"], "30");
+        assert!((f.routes[0].keypoint_length() - 70.710678).abs() < 1e-5);
+        assert_eq!(f.get("1").unwrap().keypoint_length(), 5.0);
+    }
+
+    #[test]
+    fn carla_coordinates_flip_y_and_shift() {
+        let f = RouteFile::parse(SAMPLE, "s", Coords::Carla { net_offset: Vector2::new(100.0, 200.0) }).unwrap();
+        let k = f.routes[1].keypoints[1];
+        assert_eq!((k.x, k.y), (103.0, 196.0));
+    }
+
+    #[test]
+    fn round_trips_through_xml() {
+        let f = RouteFile::parse(SAMPLE, "s", Coords::Net).unwrap();
+        let g = RouteFile::parse(&f.to_xml(), "t", Coords::Net).unwrap();
+        assert_eq!(f.routes.len(), g.routes.len());
+        for (a, b) in f.routes.iter().zip(&g.routes) {
+            for (p, q) in a.keypoints.iter().zip(&b.keypoints) {
+                assert!((p.x - q.x).abs() < 5e-4 && (p.y - q.y).abs() < 5e-4);
+            }
+            assert_eq!(a.weather, b.weather);
+        }
+    }
+
+    #[test]
+    fn errors_name_file_line_and_element() {
+        let bad = "<routes>\n  <route id=\"7\">\n    <waypoint x=\"1\" y=\"abc\"/>\n    <waypoint x=\"1\" y=\"2\"/>\n  </route>\n</routes>";
+        let e = RouteFile::parse(bad, "bad.xml", Coords::Net).unwrap_err().to_string();
+        assert!(e.starts_with("bad.xml:3:"), "{e}");
+        assert!(e.contains("\"y\"") && e.contains("abc"), "{e}");
+        let one = "<routes><route id=\"a\"><waypoint x=\"1\" y=\"2\"/></route></routes>";
+        let e = RouteFile::parse(one, "one.xml", Coords::Net).unwrap_err().to_string();
+        assert!(e.contains("at least 2"), "{e}");
+        let e = RouteFile::parse("<routes><route", "trunc.xml", Coords::Net).unwrap_err().to_string();
+        assert!(e.starts_with("trunc.xml:1:"), "{e}");
+        let e = RouteFile::parse("<trips/>", "t.xml", Coords::Net).unwrap_err().to_string();
+        assert!(e.contains("<routes>"), "{e}");
+    }
+}
