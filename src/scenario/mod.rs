@@ -4,3 +4,7 @@
 pub mod route_file;
 
 pub use route_file::{Coords, Keypoint, RouteFile, RouteFileError, RouteSpec};
+
+pub mod demand;
+
+pub use demand::{demand_xml, DemandConfig, DemandEdges, DemandError};

@@ -85,16 +85,26 @@ pub struct RouteFile {
 #[derive(Debug, thiserror::Error)]
 pub enum RouteFileError {
     #[error("{path}: {source}")]
-    Io { path: String, source: std::io::Error },
+    Io {
+        path: String,
+        source: std::io::Error,
+    },
     #[error("{path}:{line}:{col}: {msg}")]
-    Invalid { path: String, line: u32, col: u32, msg: String },
+    Invalid {
+        path: String,
+        line: u32,
+        col: u32,
+        msg: String,
+    },
 }
 
 impl RouteFile {
     /// Read a route file.
     pub fn read(path: &Path, coords: Coords) -> Result<Self, RouteFileError> {
-        let text = std::fs::read_to_string(path)
-            .map_err(|source| RouteFileError::Io { path: path.display().to_string(), source })?;
+        let text = std::fs::read_to_string(path).map_err(|source| RouteFileError::Io {
+            path: path.display().to_string(),
+            source,
+        })?;
         let mut file = Self::parse(&text, &path.display().to_string(), coords)?;
         file.path = Some(path.to_path_buf());
         Ok(file)
@@ -115,17 +125,26 @@ impl RouteFile {
         if root.tag_name().name() != "routes" {
             return Err(invalid(
                 pos(root),
-                format!("expected a <routes> root element, found <{}>", root.tag_name().name()),
+                format!(
+                    "expected a <routes> root element, found <{}>",
+                    root.tag_name().name()
+                ),
             ));
         }
         let mut routes = Vec::new();
         let mut seen = std::collections::BTreeSet::new();
-        for r in root.children().filter(|n| n.is_element() && n.has_tag_name("route")) {
+        for r in root
+            .children()
+            .filter(|n| n.is_element() && n.has_tag_name("route"))
+        {
             let id = r
                 .attribute("id")
                 .ok_or_else(|| invalid(pos(r), "<route>: missing attribute \"id\"".into()))?;
             if !seen.insert(id.to_string()) {
-                return Err(invalid(pos(r), format!("<route id=\"{id}\">: duplicate route id")));
+                return Err(invalid(
+                    pos(r),
+                    format!("<route id=\"{id}\">: duplicate route id"),
+                ));
             }
             let town = r.attribute("town").unwrap_or("").to_string();
             let mut keypoints = Vec::new();
@@ -133,7 +152,9 @@ impl RouteFile {
             for c in r.children().filter(|n| n.is_element()) {
                 match c.tag_name().name() {
                     "waypoint" => {
-                        let num = |name: &str, required: bool| -> Result<Option<f64>, RouteFileError> {
+                        let num = |name: &str,
+                                   required: bool|
+                         -> Result<Option<f64>, RouteFileError> {
                             match c.attribute(name) {
                                 None if required => Err(invalid(
                                     pos(c),
@@ -152,15 +173,25 @@ impl RouteFile {
                                 },
                             }
                         };
-                        let (x, y) = (num("x", true)?.unwrap_or(0.0), num("y", true)?.unwrap_or(0.0));
+                        let (x, y) = (
+                            num("x", true)?.unwrap_or(0.0),
+                            num("y", true)?.unwrap_or(0.0),
+                        );
                         let z = num("z", false)?.unwrap_or(0.0);
                         let yaw = num("yaw", false)?;
                         let (p, yaw_deg) = match coords {
                             Coords::Net => (Point2::new(x, y), yaw),
                             // CARLA's yaw is clockwise in its left-handed frame.
-                            Coords::Carla { net_offset } => (carla_to_net(x, y, net_offset), yaw.map(|a| -a)),
+                            Coords::Carla { net_offset } => {
+                                (carla_to_net(x, y, net_offset), yaw.map(|a| -a))
+                            }
                         };
-                        keypoints.push(Keypoint { x: p.x, y: p.y, z, yaw_deg });
+                        keypoints.push(Keypoint {
+                            x: p.x,
+                            y: p.y,
+                            z,
+                            yaw_deg,
+                        });
                     }
                     "weather" => {
                         for a in c.attributes() {
@@ -173,13 +204,25 @@ impl RouteFile {
             if keypoints.len() < 2 {
                 return Err(invalid(
                     pos(r),
-                    format!("<route id=\"{id}\">: expected at least 2 <waypoint>s, found {}", keypoints.len()),
+                    format!(
+                        "<route id=\"{id}\">: expected at least 2 <waypoint>s, found {}",
+                        keypoints.len()
+                    ),
                 ));
             }
-            routes.push(RouteSpec { id: id.to_string(), town, keypoints, weather, line: pos(r).row });
+            routes.push(RouteSpec {
+                id: id.to_string(),
+                town,
+                keypoints,
+                weather,
+                line: pos(r).row,
+            });
         }
         if routes.is_empty() {
-            return Err(invalid(pos(root), "<routes>: expected at least one <route>".into()));
+            return Err(invalid(
+                pos(root),
+                "<routes>: expected at least one <route>".into(),
+            ));
         }
         Ok(Self { path: None, routes })
     }
@@ -194,7 +237,12 @@ impl RouteFile {
     pub fn to_xml(&self) -> String {
         let mut s = String::from("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<routes>\n");
         for r in &self.routes {
-            let _ = writeln!(s, "  <route id=\"{}\" town=\"{}\">", escape(&r.id), escape(&r.town));
+            let _ = writeln!(
+                s,
+                "  <route id=\"{}\" town=\"{}\">",
+                escape(&r.id),
+                escape(&r.town)
+            );
             if !r.weather.is_empty() {
                 s.push_str("    <weather");
                 for (k, v) in &r.weather {
@@ -220,7 +268,10 @@ impl RouteFile {
 }
 
 fn escape(v: &str) -> String {
-    v.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;").replace('"', "&quot;")
+    v.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+        .replace('"', "&quot;")
 }
 
 #[cfg(test)]
@@ -253,7 +304,14 @@ mod tests {
 
     #[test]
     fn carla_coordinates_flip_y_and_shift() {
-        let f = RouteFile::parse(SAMPLE, "s", Coords::Carla { net_offset: Vector2::new(100.0, 200.0) }).unwrap();
+        let f = RouteFile::parse(
+            SAMPLE,
+            "s",
+            Coords::Carla {
+                net_offset: Vector2::new(100.0, 200.0),
+            },
+        )
+        .unwrap();
         let k = f.routes[1].keypoints[1];
         assert_eq!((k.x, k.y), (103.0, 196.0));
     }
@@ -274,15 +332,23 @@ mod tests {
     #[test]
     fn errors_name_file_line_and_element() {
         let bad = "<routes>\n  <route id=\"7\">\n    <waypoint x=\"1\" y=\"abc\"/>\n    <waypoint x=\"1\" y=\"2\"/>\n  </route>\n</routes>";
-        let e = RouteFile::parse(bad, "bad.xml", Coords::Net).unwrap_err().to_string();
+        let e = RouteFile::parse(bad, "bad.xml", Coords::Net)
+            .unwrap_err()
+            .to_string();
         assert!(e.starts_with("bad.xml:3:"), "{e}");
         assert!(e.contains("\"y\"") && e.contains("abc"), "{e}");
         let one = "<routes><route id=\"a\"><waypoint x=\"1\" y=\"2\"/></route></routes>";
-        let e = RouteFile::parse(one, "one.xml", Coords::Net).unwrap_err().to_string();
+        let e = RouteFile::parse(one, "one.xml", Coords::Net)
+            .unwrap_err()
+            .to_string();
         assert!(e.contains("at least 2"), "{e}");
-        let e = RouteFile::parse("<routes><route", "trunc.xml", Coords::Net).unwrap_err().to_string();
+        let e = RouteFile::parse("<routes><route", "trunc.xml", Coords::Net)
+            .unwrap_err()
+            .to_string();
         assert!(e.starts_with("trunc.xml:1:"), "{e}");
-        let e = RouteFile::parse("<trips/>", "t.xml", Coords::Net).unwrap_err().to_string();
+        let e = RouteFile::parse("<trips/>", "t.xml", Coords::Net)
+            .unwrap_err()
+            .to_string();
         assert!(e.contains("<routes>"), "{e}");
     }
 }
