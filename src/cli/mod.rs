@@ -1,6 +1,8 @@
 //! The command line: clap definitions, each command's arguments validated into a
 //! config before any work starts. Nothing else lives here.
 
+pub mod net;
+
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
 
@@ -13,9 +15,14 @@ pub struct Cli {
 }
 
 #[derive(Debug, Subcommand)]
-pub enum Command {}
+pub enum Command {
+    /// Questions about a road network (`net info`).
+    Net(net::NetArgs),
+}
 
 /// Run one parsed command line.
 pub fn run(cli: Cli) -> anyhow::Result<ExitCode> {
-    match cli.command {}
+    match cli.command {
+        Command::Net(args) => net::run(args),
+    }
 }
