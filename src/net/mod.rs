@@ -435,3 +435,6 @@ impl Net {
         self.lane(lane).outgoing.iter().map(|c| self.connection(*c))
     }
 }
+
+#[cfg(test)]
+mod tests;
