@@ -1,3 +1,4 @@
 //! The integration test binary: one module per area. Tests start a real `sumo`.
 
+mod net_info;
 mod util;
