@@ -55,8 +55,8 @@ impl NetInfo {
             sidewalks: normal_lanes().filter(|l| l.is_pedestrian_only()).count(),
             drivable_km: normal_lanes()
                 .filter(|l| l.allows(VClass::Passenger))
-                .map(|l| l.length.0)
-                .sum::<f64>()
+                // Folded from +0.0: an empty f64 sum is -0.0, which JSON would show.
+                .fold(0.0, |m, l| m + l.length.0)
                 / 1000.0,
             bbox: net.location.conv_boundary,
         }
