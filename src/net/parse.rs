@@ -487,8 +487,8 @@ pub(super) fn parse(text: &str, path: &Path) -> Result<Net> {
             Some(v) => Some(find_lane(node, "via", v)?),
             None => None,
         };
-        let tls = match node.attribute("tl").filter(|v| !v.is_empty()) {
-            Some(t) => Some(*tls_ids.entry(t.to_string()).or_insert_with(|| {
+        let tls = node.attribute("tl").filter(|v| !v.is_empty()).map(|t| {
+            *tls_ids.entry(t.to_string()).or_insert_with(|| {
                 // A light with no program in the file (SUMO would load one from an
                 // additional file); keep the reference.
                 traffic_lights.push(TrafficLight {
@@ -496,9 +496,8 @@ pub(super) fn parse(text: &str, path: &Path) -> Result<Net> {
                     programs: Vec::new(),
                 });
                 TlsId(traffic_lights.len() as u32 - 1)
-            })),
-            None => None,
-        };
+            })
+        });
         let dir_text = cx.req(node, "dir")?;
         let dir = Direction::from_code(dir_text)
             .ok_or_else(|| cx.invalid(node, "dir", "one of s t T l r L R invalid", dir_text))?;
