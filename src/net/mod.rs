@@ -1,1 +1,2 @@
 //! The road network read from any SUMO `.net.xml`.
+pub mod build;
