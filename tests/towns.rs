@@ -163,3 +163,28 @@ fn committed_towns_are_plausible_load_in_sumo_and_pedestrians_walk() {
         assert!(run.status.success() && !stderr.contains("Error"), "{}: {stderr}", net.display());
     }
 }
+
+#[test]
+fn committed_sources_are_what_gen_towns_py_writes() {
+    let root = root();
+    let tmp = tempfile::tempdir().unwrap();
+    let python = venv_python().unwrap_or_else(|| PathBuf::from("python3"));
+    let out = Command::new(python)
+        .arg(root.join("sumo-nets/gen_towns.py"))
+        .arg("--out")
+        .arg(tmp.path())
+        .output()
+        .expect("python3");
+    assert!(out.status.success(), "gen_towns.py failed:\n{}", String::from_utf8_lossy(&out.stderr));
+    for town in TOWNS {
+        for ext in ["nod.xml", "edg.xml", "netccfg"] {
+            let name = format!("{town}/{town}.{ext}");
+            let generated = std::fs::read(tmp.path().join(&name)).unwrap();
+            let committed = std::fs::read(build::nets_dir(&root).join(&name)).unwrap_or_default();
+            assert!(
+                generated == committed,
+                "sumo-nets/{name} is not what sumo-nets/gen_towns.py writes: run it, rebuild the nets, commit"
+            );
+        }
+    }
+}
