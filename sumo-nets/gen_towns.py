@@ -237,7 +237,6 @@ COMMON_OPTIONS = [
      "walking areas join sidewalks and crossings, so pedestrians never jump across a junction"),
     ("tls_building", "tls.default-type", "static", "fixed-time programs (90 s cycle), reproducible"),
     ("junctions", "junctions.corner-detail", "5", "rounded kerbs"),
-    ("report", "no-warnings", "false", ""),
 ]
 
 

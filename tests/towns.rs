@@ -27,7 +27,11 @@ fn first_difference(a: &str, b: &str) -> String {
             return format!("line {}:\n  committed: {la}\n  rebuilt:   {lb}", i + 1);
         }
     }
-    format!("one is a prefix of the other ({} vs {} lines)", a.lines().count(), b.lines().count())
+    format!(
+        "one is a prefix of the other ({} vs {} lines)",
+        a.lines().count(),
+        b.lines().count()
+    )
 }
 
 #[test]
@@ -36,30 +40,52 @@ fn every_town_rebuilds_byte_identical_to_the_committed_net() {
     let root = root();
     if std::env::var_os("TAT_SUMO_UPDATE_NETS").is_some() {
         for r in build::build_all(&root, &sumo).expect("build") {
-            eprintln!("{}: {} bytes, changed: {}, {} warnings", r.town, r.bytes, r.changed, r.warnings.len());
+            eprintln!(
+                "{}: {} bytes, changed: {}, {} warnings",
+                r.town,
+                r.bytes,
+                r.changed,
+                r.warnings.len()
+            );
         }
     }
     let tmp = tempfile::tempdir().unwrap();
     let mut stale = Vec::new();
     for town in TOWNS {
         let report = build::build_town_into(&root, town, &sumo, tmp.path()).expect("build");
-        assert_eq!(report.output, tmp.path().canonicalize().unwrap().join(format!("{town}.net.xml")));
+        assert_eq!(
+            report.output,
+            tmp.path()
+                .canonicalize()
+                .unwrap()
+                .join(format!("{town}.net.xml"))
+        );
         let rebuilt = std::fs::read(&report.output).unwrap();
         assert_eq!(rebuilt.len() as u64, report.bytes);
-        assert!(report.bytes < 5_000_000, "{town}: {} bytes is too big", report.bytes);
+        assert!(
+            report.bytes < 5_000_000,
+            "{town}: {} bytes is too big",
+            report.bytes
+        );
         let committed_path = build::committed_net(&root, town);
         let committed = std::fs::read(&committed_path).unwrap_or_default();
         if committed != rebuilt {
             stale.push(format!(
                 "{town}: {} is not what its sources build ({}); SUMO {:?}",
                 committed_path.display(),
-                first_difference(&String::from_utf8_lossy(&committed), &String::from_utf8_lossy(&rebuilt)),
+                first_difference(
+                    &String::from_utf8_lossy(&committed),
+                    &String::from_utf8_lossy(&rebuilt)
+                ),
                 sumo.version
             ));
         }
         // building again gives the same bytes (no date, no path in the output)
         let again = build::build_town_into(&root, town, &sumo, tmp.path()).unwrap();
-        assert!(!again.changed, "{town}: a second build differs from the first");
+        assert!(
+            !again.changed,
+            "{town}: a second build differs from the first"
+        );
     }
     // only temporary files of ours would be left behind on failure: none may remain
     let leftovers: Vec<_> = std::fs::read_dir(tmp.path())
@@ -79,9 +105,13 @@ fn every_town_rebuilds_byte_identical_to_the_committed_net() {
 #[test]
 fn unknown_town_and_missing_sources_are_named_errors() {
     let sumo = sumo();
-    let err = build::build_town_into(&root(), "town08", &sumo, Path::new("/nonexistent")).unwrap_err();
+    let err =
+        build::build_town_into(&root(), "town08", &sumo, Path::new("/nonexistent")).unwrap_err();
     assert!(matches!(err, BuildError::UnknownTown { .. }));
-    assert!(err.to_string().contains("town08") && err.to_string().contains("town05"), "{err}");
+    assert!(
+        err.to_string().contains("town08") && err.to_string().contains("town05"),
+        "{err}"
+    );
 
     let empty = tempfile::tempdir().unwrap();
     let err = build::build_town_into(empty.path(), "town01", &sumo, empty.path()).unwrap_err();
@@ -103,7 +133,12 @@ fn a_failing_netconvert_is_reported_with_its_stderr() {
     let out = fake.path().join("out");
     let err = build::build_town_into(fake.path(), "town02", &sumo, &out).unwrap_err();
     match &err {
-        BuildError::ToolFailed { town, tool, status, stderr_tail } => {
+        BuildError::ToolFailed {
+            town,
+            tool,
+            status,
+            stderr_tail,
+        } => {
             assert_eq!((town.as_str(), tool.as_str()), ("town02", "netconvert"));
             assert!(!status.success());
             assert!(stderr_tail.contains("missing.nod.xml"), "{stderr_tail}");
@@ -111,14 +146,21 @@ fn a_failing_netconvert_is_reported_with_its_stderr() {
         other => panic!("expected ToolFailed, got {other}"),
     }
     assert!(!out.join("town02.net.xml").exists());
-    assert_eq!(std::fs::read_dir(&out).unwrap().count(), 0, "temporary files left");
+    assert_eq!(
+        std::fs::read_dir(&out).unwrap().count(),
+        0,
+        "temporary files left"
+    );
 }
 
 #[test]
 fn committed_towns_are_plausible_load_in_sumo_and_pedestrians_walk() {
     let sumo = sumo();
     let root = root();
-    let nets: Vec<PathBuf> = TOWNS.iter().map(|t| build::committed_net(&root, t)).collect();
+    let nets: Vec<PathBuf> = TOWNS
+        .iter()
+        .map(|t| build::committed_net(&root, t))
+        .collect();
     // sumolib: the project's venv, else SUMO's own tools folder with any python3
     let mut cmd = match venv_python() {
         Some(py) => Command::new(py),
@@ -147,7 +189,10 @@ fn committed_towns_are_plausible_load_in_sumo_and_pedestrians_walk() {
         String::from_utf8_lossy(&out.stderr)
     );
     for town in TOWNS {
-        assert!(stdout.contains(&format!("town={town} ")), "no statistics for {town}:\n{stdout}");
+        assert!(
+            stdout.contains(&format!("town={town} ")),
+            "no statistics for {town}:\n{stdout}"
+        );
     }
 
     // every town loads in sumo without errors
@@ -160,7 +205,11 @@ fn committed_towns_are_plausible_load_in_sumo_and_pedestrians_walk() {
             .output()
             .unwrap();
         let stderr = String::from_utf8_lossy(&run.stderr);
-        assert!(run.status.success() && !stderr.contains("Error"), "{}: {stderr}", net.display());
+        assert!(
+            run.status.success() && !stderr.contains("Error"),
+            "{}: {stderr}",
+            net.display()
+        );
     }
 }
 
@@ -175,7 +224,11 @@ fn committed_sources_are_what_gen_towns_py_writes() {
         .arg(tmp.path())
         .output()
         .expect("python3");
-    assert!(out.status.success(), "gen_towns.py failed:\n{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "gen_towns.py failed:\n{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     for town in TOWNS {
         for ext in ["nod.xml", "edg.xml", "netccfg"] {
             let name = format!("{town}/{town}.{ext}");

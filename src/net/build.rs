@@ -29,7 +29,9 @@ use std::time::{Duration, Instant};
 use crate::provision::SumoInstall;
 
 /// The towns shipped in `sumo-nets/`, in build order.
-pub const TOWNS: [&str; 8] = ["town01", "town02", "town03", "town04", "town05", "town06", "town07", "town10"];
+pub const TOWNS: [&str; 8] = [
+    "town01", "town02", "town03", "town04", "town05", "town06", "town07", "town10",
+];
 
 /// The SUMO program that builds the towns.
 pub const TOOL: &str = "netconvert";
@@ -57,10 +59,20 @@ pub enum BuildError {
     },
     /// The tool ran and failed.
     #[error("{town}: {tool} failed ({status}); last lines of its stderr:\n{stderr_tail}")]
-    ToolFailed { town: String, tool: String, status: ExitStatus, stderr_tail: String },
+    ToolFailed {
+        town: String,
+        tool: String,
+        status: ExitStatus,
+        stderr_tail: String,
+    },
     /// The tool succeeded but wrote something that is not a SUMO network.
     #[error("{town}: {tool} wrote an unexpected file {}: {what}", path.display())]
-    BadOutput { town: String, tool: String, path: PathBuf, what: String },
+    BadOutput {
+        town: String,
+        tool: String,
+        path: PathBuf,
+        what: String,
+    },
     /// Reading or writing a file failed.
     #[error("{town}: {}: {source}", path.display())]
     Io {
@@ -127,7 +139,9 @@ pub fn build_town_into(
 ) -> Result<BuildReport, BuildError> {
     let start = Instant::now();
     if !is_town(town) {
-        return Err(BuildError::UnknownTown { town: town.to_string() });
+        return Err(BuildError::UnknownTown {
+            town: town.to_string(),
+        });
     }
     let io_err = |path: &Path| {
         let (town, path) = (town.to_string(), path.to_path_buf());
@@ -135,7 +149,10 @@ pub fn build_town_into(
     };
     let config = town_config(root, town);
     if !config.is_file() {
-        return Err(BuildError::MissingSources { town: town.to_string(), path: config });
+        return Err(BuildError::MissingSources {
+            town: town.to_string(),
+            path: config,
+        });
     }
     let config = config.canonicalize().map_err(io_err(&config))?;
     std::fs::create_dir_all(out_dir).map_err(io_err(out_dir))?;
@@ -179,7 +196,9 @@ pub fn build_town_into(
         path: raw.clone(),
         what,
     })?;
-    let changed = std::fs::read(&output).map(|old| old != net.as_bytes()).unwrap_or(true);
+    let changed = std::fs::read(&output)
+        .map(|old| old != net.as_bytes())
+        .unwrap_or(true);
     std::fs::write(&part, &net).map_err(io_err(&part))?;
     std::fs::rename(&part, &output).map_err(|e| {
         let _ = std::fs::remove_file(&part);
@@ -191,7 +210,11 @@ pub fn build_town_into(
         output,
         bytes: net.len() as u64,
         changed,
-        warnings: stderr.lines().filter(|l| l.starts_with("Warning:")).map(str::to_string).collect(),
+        warnings: stderr
+            .lines()
+            .filter(|l| l.starts_with("Warning:"))
+            .map(str::to_string)
+            .collect(),
         elapsed: start.elapsed(),
     })
 }
@@ -202,8 +225,15 @@ pub fn build_all(root: &Path, sumo: &SumoInstall) -> Result<Vec<BuildReport>, Bu
 }
 
 /// Build every town of [`TOWNS`] into `out_dir`, stopping at the first failure.
-pub fn build_all_into(root: &Path, sumo: &SumoInstall, out_dir: &Path) -> Result<Vec<BuildReport>, BuildError> {
-    TOWNS.iter().map(|t| build_town_into(root, t, sumo, out_dir)).collect()
+pub fn build_all_into(
+    root: &Path,
+    sumo: &SumoInstall,
+    out_dir: &Path,
+) -> Result<Vec<BuildReport>, BuildError> {
+    TOWNS
+        .iter()
+        .map(|t| build_town_into(root, t, sumo, out_dir))
+        .collect()
 }
 
 /// Replace the comment SUMO writes after the XML declaration of its outputs (it holds the
@@ -211,25 +241,34 @@ pub fn build_all_into(root: &Path, sumo: &SumoInstall, out_dir: &Path) -> Result
 /// return the result. `header` must be a complete XML comment. A file without such a
 /// comment gets `header` inserted after the declaration. Errors say what was unexpected.
 pub fn normalise_header(xml: &str, header: &str) -> Result<String, String> {
-    if !(header.starts_with("<!--") && header.ends_with("-->") && !header[4..header.len() - 3].contains("--")) {
+    if !(header.starts_with("<!--")
+        && header.ends_with("-->")
+        && !header[4..header.len() - 3].contains("--"))
+    {
         return Err(format!("the header {header:?} is not one XML comment"));
     }
     let decl_end = if xml.starts_with("<?xml") {
-        xml.find("?>").map(|i| i + 2).ok_or_else(|| "unterminated XML declaration".to_string())?
+        xml.find("?>")
+            .map(|i| i + 2)
+            .ok_or_else(|| "unterminated XML declaration".to_string())?
     } else {
         0
     };
     let (decl, rest) = xml.split_at(decl_end);
     let body = rest.trim_start();
     let body = if body.starts_with("<!--") {
-        let end = body.find("-->").ok_or_else(|| "unterminated leading comment".to_string())?;
+        let end = body
+            .find("-->")
+            .ok_or_else(|| "unterminated leading comment".to_string())?;
         body[end + 3..].trim_start()
     } else {
         body
     };
     if !body.starts_with("<net ") && !body.starts_with("<net>") {
         let start: String = body.chars().take(40).collect();
-        return Err(format!("expected a <net> element after the header, found {start:?}"));
+        return Err(format!(
+            "expected a <net> element after the header, found {start:?}"
+        ));
     }
     let mut out = String::with_capacity(xml.len());
     if !decl.is_empty() {
@@ -257,7 +296,9 @@ mod tests {
     #[test]
     fn replaces_sumo_header_comment() {
         let a = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n\n<!-- generated on 2026-01-01 by Eclipse SUMO netconvert 1.28.0\n<configuration>\n</configuration>\n-->\n\n<net version=\"1.20\">\n</net>\n";
-        let b = a.replace("2026-01-01", "2027-02-02").replace("<configuration>", "<configuration x=\"y\">");
+        let b = a
+            .replace("2026-01-01", "2027-02-02")
+            .replace("<configuration>", "<configuration x=\"y\">");
         let na = normalise_header(a, HEADER).unwrap();
         assert_eq!(na, normalise_header(&b, HEADER).unwrap());
         assert_eq!(na, "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n\n<!-- fixed -->\n\n<net version=\"1.20\">\n</net>\n");
@@ -268,12 +309,19 @@ mod tests {
     #[test]
     fn inserts_header_when_missing() {
         let a = "<?xml version=\"1.0\"?>\n<net>\n</net>\n";
-        assert_eq!(normalise_header(a, HEADER).unwrap(), "<?xml version=\"1.0\"?>\n\n<!-- fixed -->\n\n<net>\n</net>\n");
+        assert_eq!(
+            normalise_header(a, HEADER).unwrap(),
+            "<?xml version=\"1.0\"?>\n\n<!-- fixed -->\n\n<net>\n</net>\n"
+        );
     }
 
     #[test]
     fn rejects_non_nets_and_bad_headers() {
-        assert!(normalise_header("<?xml version=\"1.0\"?>\n<routes/>", HEADER).unwrap_err().contains("<routes/>"));
+        assert!(
+            normalise_header("<?xml version=\"1.0\"?>\n<routes/>", HEADER)
+                .unwrap_err()
+                .contains("<routes/>")
+        );
         assert!(normalise_header("<?xml version=\"1.0\"?>\n<!-- open\n<net>", HEADER).is_err());
         assert!(normalise_header("<net/>", "<!-- a -- b -->").is_err());
     }
@@ -281,8 +329,14 @@ mod tests {
     #[test]
     fn knows_its_towns() {
         assert!(is_town("town05") && !is_town("town08"));
-        assert_eq!(town_config(Path::new("/r"), "town01"), PathBuf::from("/r/sumo-nets/town01/town01.netccfg"));
-        assert_eq!(committed_net(Path::new("/r"), "town10"), PathBuf::from("/r/sumo-nets/town10.net.xml"));
+        assert_eq!(
+            town_config(Path::new("/r"), "town01"),
+            PathBuf::from("/r/sumo-nets/town01/town01.netccfg")
+        );
+        assert_eq!(
+            committed_net(Path::new("/r"), "town10"),
+            PathBuf::from("/r/sumo-nets/town10.net.xml")
+        );
     }
 
     #[test]
