@@ -3,3 +3,5 @@
 mod net_info;
 mod net_route;
 mod util;
+
+mod towns;

@@ -27,6 +27,7 @@
 //! # Ok::<(), tat_sumo::net::NetError>(())
 //! ```
 
+pub mod build;
 mod error;
 mod ids;
 mod info;
