@@ -2,6 +2,7 @@
 //! config before any work starts. Nothing else lives here.
 
 pub mod net;
+pub mod routes;
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
@@ -18,11 +19,14 @@ pub struct Cli {
 pub enum Command {
     /// Questions about a road network (`net info`).
     Net(net::NetArgs),
+    /// Route files: generate (`routes gen`) and check (`routes check`).
+    Routes(routes::RoutesArgs),
 }
 
 /// Run one parsed command line.
 pub fn run(cli: Cli) -> anyhow::Result<ExitCode> {
     match cli.command {
         Command::Net(args) => net::run(args),
+        Command::Routes(args) => routes::run(args),
     }
 }

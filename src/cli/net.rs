@@ -1,7 +1,7 @@
 //! `tat-sumo net …`: questions about a road network.
 
-use crate::net::{Net, NetInfo};
-use crate::provision::project_root;
+use crate::net::{build, Net, NetInfo};
+use crate::provision::{project_root, SumoInstall};
 use clap::{Args, Subcommand};
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -23,6 +23,13 @@ pub enum NetCommand {
         /// Print one JSON object instead of a table.
         #[arg(long)]
         json: bool,
+    },
+    /// Build the shipped towns from their sources in `sumo-nets/<town>/` with
+    /// netconvert, writing `sumo-nets/<town>.net.xml` (reproducible byte for byte).
+    Build {
+        /// Only this town (default: all eight).
+        #[arg(long)]
+        town: Option<String>,
     },
 }
 
@@ -57,6 +64,25 @@ pub fn run(args: NetArgs) -> anyhow::Result<ExitCode> {
                 println!("sidewalks    {}", info.sidewalks);
                 println!("drivable_km  {:.3}", info.drivable_km);
                 println!("bbox         [{}, {}, {}, {}]", b[0], b[1], b[2], b[3]);
+            }
+            Ok(ExitCode::SUCCESS)
+        }
+        NetCommand::Build { town } => {
+            let sumo = SumoInstall::find()?;
+            let root = project_root();
+            let reports = match town {
+                Some(t) => vec![build::build_town(&root, &t, &sumo)?],
+                None => build::build_all(&root, &sumo)?,
+            };
+            for r in reports {
+                println!(
+                    "{:<8} {} ({} bytes, {}, {} warnings)",
+                    r.town,
+                    r.output.display(),
+                    r.bytes,
+                    if r.changed { "changed" } else { "unchanged" },
+                    r.warnings.len()
+                );
             }
             Ok(ExitCode::SUCCESS)
         }

@@ -8,3 +8,11 @@ pub use route_file::{Coords, Keypoint, RouteFile, RouteFileError, RouteSpec};
 pub mod demand;
 
 pub use demand::{demand_xml, DemandConfig, DemandEdges, DemandError};
+
+pub mod plan;
+
+pub use plan::{plan_route, DensePoint, PlanError, PlanOptions, PlannedRoute, SnappedKeypoint};
+
+pub mod gen;
+
+pub use gen::{generate_routes, GenConfig, GenError};

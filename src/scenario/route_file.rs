@@ -84,7 +84,7 @@ pub struct RouteFile {
 /// A route file that cannot be used.
 #[derive(Debug, thiserror::Error)]
 pub enum RouteFileError {
-    #[error("{path}: {source}")]
+    #[error("cannot read {path}")]
     Io {
         path: String,
         source: std::io::Error,
