@@ -46,7 +46,10 @@ impl SumoInstall {
             looked.push("PATH".into());
             for dir in std::env::split_paths(&path) {
                 if dir.join("sumo").is_file() {
-                    let home = dir.parent().map(|p| p.join("share/sumo")).filter(|h| h.is_dir());
+                    let home = dir
+                        .parent()
+                        .map(|p| p.join("share/sumo"))
+                        .filter(|h| h.is_dir());
                     candidates.push((dir, home));
                 }
             }
@@ -59,7 +62,11 @@ impl SumoInstall {
         for (bin_dir, home) in candidates {
             if let Some(version) = sumo_version(&bin_dir.join("sumo")) {
                 if version >= MIN_VERSION {
-                    return Ok(Self { bin_dir, home, version });
+                    return Ok(Self {
+                        bin_dir,
+                        home,
+                        version,
+                    });
                 }
                 looked.push(format!(
                     "{} (version {}.{}.{}, too old)",
@@ -91,7 +98,11 @@ impl SumoInstall {
 /// The `sumo` package directory inside a virtual environment, if it holds one.
 fn venv_sumo_home(venv: &Path) -> Option<PathBuf> {
     let lib = venv.join("lib");
-    let mut entries: Vec<_> = std::fs::read_dir(&lib).ok()?.flatten().map(|e| e.path()).collect();
+    let mut entries: Vec<_> = std::fs::read_dir(&lib)
+        .ok()?
+        .flatten()
+        .map(|e| e.path())
+        .collect();
     entries.sort();
     entries
         .into_iter()
@@ -111,7 +122,10 @@ pub fn parse_version(text: &str) -> Option<(u32, u32, u32)> {
     first.split_whitespace().find_map(|tok| {
         let tok = tok.trim_start_matches('v');
         let core = tok.split(['+', '-']).next()?;
-        let parts: Vec<u32> = core.split(['.', '_']).map(|p| p.parse().ok()).collect::<Option<_>>()?;
+        let parts: Vec<u32> = core
+            .split(['.', '_'])
+            .map(|p| p.parse().ok())
+            .collect::<Option<_>>()?;
         match parts.as_slice() {
             [a, b, c] => Some((*a, *b, *c)),
             _ => None,
@@ -148,8 +162,14 @@ mod tests {
 
     #[test]
     fn parses_release_and_dev_versions() {
-        assert_eq!(parse_version("Eclipse SUMO sumo 1.28.0\n Build features"), Some((1, 28, 0)));
-        assert_eq!(parse_version("Eclipse SUMO sumo v1_6_0+1493-02f4414fa4"), Some((1, 6, 0)));
+        assert_eq!(
+            parse_version("Eclipse SUMO sumo 1.28.0\n Build features"),
+            Some((1, 28, 0))
+        );
+        assert_eq!(
+            parse_version("Eclipse SUMO sumo v1_6_0+1493-02f4414fa4"),
+            Some((1, 6, 0))
+        );
         assert_eq!(parse_version("nothing here"), None);
     }
 }

@@ -141,7 +141,11 @@ mod tests {
         // north, east, south, west
         for (nav, yaw_deg) in [(0.0, 90.0), (90.0, 0.0), (180.0, -90.0), (270.0, 180.0)] {
             let yaw = NavHeadingDeg(nav).to_yaw();
-            assert!((yaw.degrees() - yaw_deg).abs() < 1e-9, "{nav} -> {}", yaw.degrees());
+            assert!(
+                (yaw.degrees() - yaw_deg).abs() < 1e-9,
+                "{nav} -> {}",
+                yaw.degrees()
+            );
             assert!((yaw.to_nav_heading().0 - nav).abs() < 1e-9);
         }
     }

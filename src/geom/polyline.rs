@@ -109,7 +109,13 @@ impl PolyLine {
     pub fn project(&self, p: Point2) -> Projection {
         if self.points.len() < 2 {
             let d = (p - self.points[0]).norm();
-            return Projection { s: 0.0, lateral: 0.0, distance: d, foot: self.points[0], segment: 0 };
+            return Projection {
+                s: 0.0,
+                lateral: 0.0,
+                distance: d,
+                foot: self.points[0],
+                segment: 0,
+            };
         }
         let mut best = Projection {
             s: 0.0,
@@ -122,7 +128,11 @@ impl PolyLine {
             let a = self.points[i];
             let ab = self.points[i + 1] - a;
             let len2 = ab.norm_squared();
-            let t = if len2 > 0.0 { ((p - a).dot(&ab) / len2).clamp(0.0, 1.0) } else { 0.0 };
+            let t = if len2 > 0.0 {
+                ((p - a).dot(&ab) / len2).clamp(0.0, 1.0)
+            } else {
+                0.0
+            };
             let foot = a + ab * t;
             let d = (p - foot).norm();
             if d < best.distance {
@@ -147,7 +157,9 @@ impl PolyLine {
             return self.points.clone();
         }
         let n = (len / step).ceil() as usize;
-        (0..=n).map(|k| self.point_at((k as f64 * step).min(len))).collect()
+        (0..=n)
+            .map(|k| self.point_at((k as f64 * step).min(len)))
+            .collect()
     }
 }
 
@@ -156,8 +168,12 @@ mod tests {
     use super::*;
 
     fn l_shape() -> PolyLine {
-        PolyLine::new(vec![Point2::new(0.0, 0.0), Point2::new(10.0, 0.0), Point2::new(10.0, 10.0)])
-            .unwrap()
+        PolyLine::new(vec![
+            Point2::new(0.0, 0.0),
+            Point2::new(10.0, 0.0),
+            Point2::new(10.0, 10.0),
+        ])
+        .unwrap()
     }
 
     #[test]
