@@ -459,7 +459,7 @@ mod tests {
     #[test]
     fn subscribe_layouts() {
         let b = encode(subscribe(Domain::VEHICLE, "ego", &[0x40, 0x42]));
-        let mut want = vec![0x1a, 0xd4];
+        let mut want = vec![0x1c, 0xd4];
         want.extend_from_slice(&c::INVALID_DOUBLE_VALUE.to_be_bytes());
         want.extend_from_slice(&c::INVALID_DOUBLE_VALUE.to_be_bytes());
         want.extend_from_slice(&[0, 0, 0, 3, b'e', b'g', b'o', 2, 0x40, 0x42]);
@@ -482,7 +482,7 @@ mod tests {
         assert_eq!(encode(add_filter(&Filter::NoOpposite)), vec![3, 0x7e, 0x02]);
         assert_eq!(
             encode(add_filter(&Filter::Lanes(vec![0, -1, 0, 1]))),
-            vec![6, 0x7e, 0x01, 3, 0, 0xff, 1]
+            vec![7, 0x7e, 0x01, 3, 0, 0xff, 1]
         );
         let b = encode(add_filter(&Filter::DownstreamDistance(80.0)));
         assert_eq!(&b[..4], &[12, 0x7e, 0x03, 0x0b]);

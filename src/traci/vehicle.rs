@@ -381,11 +381,11 @@ mod tests {
         // typed byte keepRoute = 2 right before the last typed double
         assert_eq!(&b[b.len() - 11..b.len() - 9], &[0x08, 2]);
         let b = message(add("v", AddVehicle::on_route("r0")));
-        assert_eq!(&b[10..15], &[0x0f, 0, 0, 0, 14]);
+        assert_eq!(&b[12..17], &[0x0f, 0, 0, 0, 14]);
         assert_eq!(b[5], 0xc4);
         assert_eq!(b[6], ADD_FULL);
         // 14 items: 12 strings then 2 ints
-        let mut r = Reader::range(&b, 15, b.len());
+        let mut r = Reader::range(&b, 17, b.len());
         for _ in 0..12 {
             r.typed::<String>().unwrap();
         }
