@@ -3,7 +3,15 @@
 //! Speed comes from round trips, not bytes (a bare round trip costs ~95 µs here), so
 //! everything a tick needs goes into one [`Batch`]: queue typed gets, sets and the
 //! step, `send` them as ONE message, and read typed results from the [`Reply`] through
-//! the [`Handle`]s. The send and receive buffers live in the client and are reused
+//! the [`Handle`]s.
+//!
+//! Order matters: SUMO executes a step *after* all other commands of its message,
+//! wherever the step was queued, and answers it last. So the gets of a batch see the
+//! state before that batch's step, and the sets take effect in it; the state after the
+//! step comes back in the same reply as subscription results. A tick is therefore:
+//! read the subscriptions of the last step, queue sets (and any extra gets), step.
+//!
+//! The send and receive buffers live in the client and are reused
 //! every tick; results are decoded straight from the receive buffer.
 //!
 //! Robustness: a reply is first *framed* (every status, response id and length checked
@@ -194,7 +202,6 @@ impl Client {
             self.broken = None;
             return Err(self.fail(e));
         }
-        self.slots.clear();
         let framed = frame(&self.rx, &self.expects, &mut self.slots, &mut self.subs);
         self.broken = None;
         framed.map_err(|e| self.fail(TraciError::Protocol(e)))
@@ -245,9 +252,18 @@ fn frame(
 ) -> Result<(), DecodeError> {
     let mut r = Reader::range(rx, 4, rx.len());
     let mut refused_earlier = false;
-    for e in expects {
+    slots.clear();
+    slots.extend(expects.iter().map(|_| Slot::NotExecuted));
+    // SUMO runs a simulationStep after every other command of its message, wherever
+    // it stands, and answers it last (measured with SUMO 1.28): match step replies
+    // after all others.
+    let order = (0..expects.len())
+        .filter(|&i| expects[i].kind != Expect::Step)
+        .chain((0..expects.len()).filter(|&i| expects[i].kind == Expect::Step));
+    for i in order {
+        let e = &expects[i];
+        let slot = &mut slots[i];
         if r.is_empty() && refused_earlier {
-            slots.push(Slot::NotExecuted);
             continue;
         }
         let st = Status::read(&mut r)?;
@@ -259,18 +275,20 @@ fn frame(
         }
         if st.result != c::RTYPE_OK {
             refused_earlier = true;
-            slots.push(Slot::Refused {
+            *slot = Slot::Refused {
                 status: st.result,
                 message: st.description,
-            });
+            };
             continue;
         }
         let resp_id = e.cmd.wrapping_add(0x10);
         match e.kind {
-            Expect::Status => slots.push(Slot::Ok {
-                start: r.pos(),
-                end: r.pos(),
-            }),
+            Expect::Status => {
+                *slot = Slot::Ok {
+                    start: r.pos(),
+                    end: r.pos(),
+                }
+            }
             Expect::Get { var } => {
                 let (id, mut content) = r.command()?;
                 if id != resp_id {
@@ -286,18 +304,18 @@ fn frame(
                     )));
                 }
                 content.string_bytes()?;
-                slots.push(Slot::Ok {
+                *slot = Slot::Ok {
                     start: content.pos(),
                     end: content.end(),
-                });
+                };
             }
             Expect::Version => {
                 let start = r.pos();
                 read_version(&mut r)?;
-                slots.push(Slot::Ok {
+                *slot = Slot::Ok {
                     start,
                     end: r.pos(),
-                });
+                };
             }
             Expect::Step => {
                 let start = r.pos();
@@ -315,10 +333,10 @@ fn frame(
                     let (id, content) = r.command()?;
                     subs.ingest(id, content)?;
                 }
-                slots.push(Slot::Ok {
+                *slot = Slot::Ok {
                     start,
                     end: r.pos(),
-                });
+                };
             }
             Expect::Subscribe => {
                 let start = r.pos();
@@ -330,10 +348,10 @@ fn frame(
                     )));
                 }
                 subs.ingest(id, content)?;
-                slots.push(Slot::Ok {
+                *slot = Slot::Ok {
                     start,
                     end: r.pos(),
-                });
+                };
             }
         }
     }
@@ -389,7 +407,8 @@ impl<'c> Batch<'c> {
         }
     }
 
-    /// Queue one simulation step (0 = exactly one step).
+    /// Queue one simulation step (exactly one step). SUMO runs it after every other
+    /// command of the batch and answers it last; queue at most one per batch.
     pub fn step(&mut self) -> Handle<i32> {
         self.push(SimulationStep(0.0))
     }
