@@ -619,4 +619,98 @@ mod tests {
         // truncated: fatal
         assert!(framed(&status(0xa4, 0, ""), &[get]).is_err());
     }
+
+    fn valid_step_reply() -> (Vec<u8>, Vec<Expected>) {
+        // status(get time) + time response, status(step) + 2 subscription responses
+        let mut w = Writer::new();
+        w.begin_message();
+        w.command(0xab, |w| {
+            w.u8(0);
+            w.string("");
+        });
+        w.command(0xbb, |w| {
+            w.u8(0x66);
+            w.string("");
+            w.typed_f64(1.0);
+        });
+        w.command(0x02, |w| {
+            w.u8(0);
+            w.string("");
+        });
+        w.i32(2);
+        w.command(0xe4, |w| {
+            w.string("ego");
+            w.u8(1);
+            w.u8(0x40);
+            w.u8(0);
+            w.typed_f64(3.0);
+        });
+        w.command(0x94, |w| {
+            w.string("ego");
+            w.u8(0xae);
+            w.u8(1);
+            w.i32(1);
+            w.string("p0");
+            w.u8(0x42);
+            w.u8(0);
+            w.typed_pos2(crate::geom::Point2::new(1.0, 2.0));
+        });
+        let rx = w.finish_message().unwrap().to_vec();
+        let expects = vec![
+            Expected {
+                cmd: 0x02,
+                kind: Expect::Step,
+            },
+            Expected {
+                cmd: 0xab,
+                kind: Expect::Get { var: 0x66 },
+            },
+        ];
+        (rx, expects)
+    }
+
+    #[test]
+    fn step_reply_frames_and_fills_subscriptions() {
+        let (rx, expects) = valid_step_reply();
+        let mut slots = Vec::new();
+        let mut subs = SubscriptionResults::default();
+        frame(&rx, &expects, &mut slots, &mut subs).unwrap();
+        assert!(matches!(slots[0], Slot::Ok { .. }) && matches!(slots[1], Slot::Ok { .. }));
+        use crate::traci::subscription::Domain;
+        assert_eq!(
+            subs.vars(Domain::VEHICLE, "ego").unwrap().f64(0x40),
+            Some(3.0)
+        );
+        assert!(subs
+            .context(Domain::VEHICLE, "ego", Domain::PERSON)
+            .unwrap()
+            .get("p0")
+            .is_some());
+    }
+
+    proptest::proptest! {
+        #[test]
+        fn framing_never_panics_on_corrupt_replies(
+            cut in 0usize..200,
+            flip in 0usize..200,
+            byte in proptest::prelude::any::<u8>(),
+            noise in proptest::collection::vec(proptest::prelude::any::<u8>(), 0..128),
+        ) {
+            let (rx, expects) = valid_step_reply();
+            let mut slots = Vec::new();
+            let mut subs = SubscriptionResults::default();
+            // every truncation fails cleanly
+            let cut = 4 + cut % (rx.len() - 4);
+            proptest::prop_assert!(frame(&rx[..cut], &expects, &mut slots, &mut subs).is_err());
+            // a flipped byte never panics
+            let mut bad = rx.clone();
+            let i = 4 + flip % (bad.len() - 4);
+            bad[i] = byte;
+            let _ = frame(&bad, &expects, &mut slots, &mut subs);
+            // random noise never panics
+            let mut junk = rx[..4].to_vec();
+            junk.extend_from_slice(&noise);
+            let _ = frame(&junk, &expects, &mut slots, &mut subs);
+        }
+    }
 }
