@@ -2,6 +2,8 @@
 
 mod net_info;
 mod net_route;
-mod util;
-
+mod routes;
 mod towns;
+mod traci_mock;
+mod traci_sumo;
+mod util;
