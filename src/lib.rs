@@ -12,6 +12,7 @@
 //! - [`net`]: the road network read from any `.net.xml`, its spatial index and
 //!   lane-level routing; building the shipped towns.
 //! - [`scenario`]: route files (leaderboard XML), route generation, traffic demand.
+//! - [`world`]: one tick's snapshot (ego, actors as boxes, light states).
 //! - [`cli`]: clap commands turning arguments into validated configs.
 //!
 //! Terminology (SUMO's): an *edge* is a directed road, a *lane* one of its lanes
@@ -26,3 +27,4 @@ pub mod provision;
 pub mod scenario;
 pub mod traci;
 pub mod units;
+pub mod world;
