@@ -29,6 +29,7 @@ def main():
     ap.add_argument("--steps", type=int, required=True)
     ap.add_argument("--seed", type=int, default=42)
     ap.add_argument("--range", type=float, default=50.0)
+    ap.add_argument("--match-threshold", type=float, default=100.0, help="moveToXY matchThreshold, m")
     ap.add_argument("--extra", default="", help="extra sumo options, space separated")
     a = ap.parse_args()
 
@@ -54,7 +55,7 @@ def main():
     traci.vehicle.setSpeedMode("ego", 0)
     traci.vehicle.setLaneChangeMode("ego", 0)
     x0, y0, h0 = ego["points"][0]
-    traci.vehicle.moveToXY("ego", "", -1, x0, y0, h0, 2)
+    traci.vehicle.moveToXY("ego", "", -1, x0, y0, h0, 2, matchThreshold=a.match_threshold)
     traci.simulationStep()
     vars_ = [tc.VAR_POSITION, tc.VAR_ANGLE, tc.VAR_SPEED, tc.VAR_LENGTH, tc.VAR_WIDTH, tc.VAR_TYPE]
     traci.vehicle.subscribeContext("ego", tc.CMD_GET_VEHICLE_VARIABLE, a.range, vars_)
@@ -70,7 +71,7 @@ def main():
     t0 = time.perf_counter()
     for k in range(a.steps):
         x, y, h = pts[(k + 1) % len(pts)]
-        traci.vehicle.moveToXY("ego", "", -1, x, y, h, 2)
+        traci.vehicle.moveToXY("ego", "", -1, x, y, h, 2, matchThreshold=a.match_threshold)
         traci.simulationStep()
         ctx = traci.vehicle.getContextSubscriptionResults("ego")
         for oid, vals in ctx.items():

@@ -13,6 +13,7 @@
 //!   lane-level routing; building the shipped towns.
 //! - [`scenario`]: route files (leaderboard XML), route generation, traffic demand.
 //! - [`world`]: one tick's snapshot (ego, actors as boxes, light states).
+//! - [`bench`]: measured speed beside the alternatives (`tat-sumo bench`).
 //! - [`cli`]: clap commands turning arguments into validated configs.
 //!
 //! Terminology (SUMO's): an *edge* is a directed road, a *lane* one of its lanes
@@ -20,6 +21,7 @@
 //! through junction `J`; *crossing* and *walkingarea* edges carry pedestrians over and
 //! around junctions; a *connection* joins a lane to a lane through a junction.
 
+pub mod bench;
 pub mod cli;
 pub mod geom;
 pub mod net;

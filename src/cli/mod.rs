@@ -1,6 +1,7 @@
 //! The command line: clap definitions, each command's arguments validated into a
 //! config before any work starts. Nothing else lives here.
 
+pub mod bench;
 pub mod net;
 pub mod routes;
 
@@ -21,6 +22,8 @@ pub enum Command {
     Net(net::NetArgs),
     /// Route files: generate (`routes gen`) and check (`routes check`).
     Routes(routes::RoutesArgs),
+    /// Measured speed beside the alternatives (`bench traci`).
+    Bench(bench::BenchArgs),
 }
 
 /// Run one parsed command line.
@@ -28,5 +31,6 @@ pub fn run(cli: Cli) -> anyhow::Result<ExitCode> {
     match cli.command {
         Command::Net(args) => net::run(args),
         Command::Routes(args) => routes::run(args),
+        Command::Bench(args) => bench::run(args),
     }
 }
