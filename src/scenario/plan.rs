@@ -23,7 +23,8 @@ use crate::units::Meters;
 pub struct PlanOptions {
     /// Keypoints farther than this from every drivable lane are an error, metres.
     pub snap_radius_m: f64,
-    /// Lanes this much farther than the nearest one are still candidates, metres.
+    /// Lanes this much farther than the nearest one are still candidates, metres
+    /// (enough to reach across a two-lane carriageway to the other direction).
     pub candidate_margin_m: f64,
     /// At most this many candidate lanes per keypoint.
     pub max_candidates: usize,
@@ -37,7 +38,7 @@ impl Default for PlanOptions {
     fn default() -> Self {
         Self {
             snap_radius_m: 100.0,
-            candidate_margin_m: 4.0,
+            candidate_margin_m: 8.0,
             max_candidates: 4,
             spacing_m: 1.0,
             vclass: VClass::Passenger,
