@@ -13,6 +13,8 @@
 //!   lane-level routing; building the shipped towns.
 //! - [`scenario`]: route files (leaderboard XML), route generation, traffic demand.
 //! - [`world`]: one tick's snapshot (ego, actors as boxes, light states).
+//! - [`control`]: Transfuser's PID waypoint controller; the kinematic bicycle model.
+//! - [`agent`]: the agent side: the route planner giving target points and commands.
 //! - [`cli`]: clap commands turning arguments into validated configs.
 //!
 //! Terminology (SUMO's): an *edge* is a directed road, a *lane* one of its lanes
@@ -20,7 +22,9 @@
 //! through junction `J`; *crossing* and *walkingarea* edges carry pedestrians over and
 //! around junctions; a *connection* joins a lane to a lane through a junction.
 
+pub mod agent;
 pub mod cli;
+pub mod control;
 pub mod geom;
 pub mod net;
 pub mod provision;
