@@ -11,6 +11,21 @@
 //! Frames and units: world (net) frame, metres, except [`RoutePlanner::run_step_ego`],
 //! whose target is in the ego frame (x forward, y left). Transfuser runs its planner on
 //! GPS converted to metres; tat-sumo has the net's coordinates and uses them directly.
+//!
+//! ```
+//! use tat_sumo::agent::route_planner::{PlanPoint, RoadOption, RoutePlanner};
+//! use tat_sumo::geom::{Point2, Pose2};
+//!
+//! // Usually `sparse_plan(&planned_route, &net)`.
+//! let plan = [0.0, 50.0, 100.0]
+//!     .map(|x| PlanPoint { p: Point2::new(x, 0.0), command: RoadOption::LaneFollow })
+//!     .to_vec();
+//! let mut planner = RoutePlanner::transfuser(plan).expect("a non-empty plan");
+//! // Each tick: the target point in the ego frame and the command.
+//! let (target, command) = planner.run_step_ego(&Pose2::new(47.0, 0.0, 0.0));
+//! assert_eq!(target, Point2::new(53.0, 0.0)); // 50 m was reached: 100 m is next
+//! assert_eq!(command, RoadOption::LaneFollow);
+//! ```
 
 use crate::geom::{Point2, Pose2};
 use crate::net::{Direction, EdgeFunction, LaneId, Net, VClass};

@@ -19,6 +19,25 @@
 //! - Speeds are m/s along the heading, never negative; time steps are seconds. The
 //!   controller is meant to be stepped once per simulation step (20 Hz): its PIDs
 //!   count steps, not seconds.
+//!
+//! One tick of the loop (waypoints from an agent, here three points straight ahead):
+//!
+//! ```
+//! use tat_sumo::control::{EgoState, KinematicBicycle, WaypointController};
+//! use tat_sumo::geom::{Point2, Pose2};
+//! use tat_sumo::units::{MetersPerSecond, Seconds};
+//!
+//! let car = KinematicBicycle::default();
+//! let mut controller = WaypointController::default();
+//! let mut ego = EgoState::at_rest(Pose2::new(0.0, 0.0, 0.0));
+//! for _ in 0..100 {
+//!     // 0.5 s apart at 4 m/s, in the ego frame (x forward, y left).
+//!     let waypoints = [2.0, 4.0, 6.0].map(|x| Point2::new(x, 0.0));
+//!     let control = controller.step(&waypoints, MetersPerSecond(ego.speed));
+//!     car.step(&mut ego, &control, Seconds(0.05));
+//! }
+//! assert!((ego.speed - 4.0).abs() < 0.2 && ego.pose.x > 10.0);
+//! ```
 
 pub mod bicycle;
 pub mod controller;
