@@ -1,6 +1,86 @@
-//! The agent side of a tick: what an agent is given besides its sensors.
+//! Agents: what drives the ego. Every agent — the privileged expert, neural agents —
+//! sits behind one [`Agent`] trait, so the runner needs no change for a new one.
 //!
 //! - [`route_planner`]: the sparse route plan with CARLA road options, and
 //!   Transfuser's `RoutePlanner` turning it into the target point.
+//!
+//! Frames: an agent's waypoints and target point are in the **ego frame** (x forward,
+//! y left, metres, origin at the ego's centre); the world it may see is in the net's
+//! frame.
 
 pub mod route_planner;
+
+use crate::control::Control;
+use crate::geom::Point2;
+use crate::net::Net;
+use crate::scenario::PlannedRoute;
+use crate::world::World;
+use route_planner::{PlanPoint, RoadOption};
+
+/// What an agent needs synthesised for it each tick.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Sensors {
+    /// Sees the whole [`World`] (actors, light states) and the dense route.
+    pub privileged: bool,
+    /// The LiDAR BEV histogram.
+    pub lidar: bool,
+    /// The front RGB camera.
+    pub camera: bool,
+}
+
+/// What an agent is told when a route starts.
+#[derive(Clone, Copy)]
+pub struct RouteContext<'a> {
+    pub net: &'a Net,
+    /// The dense route (privileged agents only should look at more than `plan`).
+    pub route: &'a PlannedRoute,
+    /// The sparse plan every agent receives (the leaderboard's downsampled route).
+    pub plan: &'a [PlanPoint],
+}
+
+/// One tick's input.
+#[derive(Clone, Copy)]
+pub struct AgentInput<'a> {
+    /// Simulation time, seconds.
+    pub time: f64,
+    /// The ego's speed, m/s (the speedometer).
+    pub speed: f64,
+    /// The next target point of the route planner, ego frame (x forward, y left), m.
+    pub target: Point2,
+    /// The navigation command that goes with it.
+    pub command: RoadOption,
+    /// The world at this tick. Only agents whose [`Sensors::privileged`] is set may
+    /// look beyond the ego's own state.
+    pub world: &'a World,
+    pub route: RouteContext<'a>,
+}
+
+/// One tick's output.
+#[derive(Clone, Debug, PartialEq)]
+pub struct AgentOutput {
+    pub control: Control,
+    /// The future waypoints the agent means to follow (ego frame, 0.5 s apart), if it
+    /// predicts any: the expert's are the training targets.
+    pub waypoints: Vec<Point2>,
+}
+
+/// An agent that failed this tick (a NaN, a failed forward pass). The runner brakes
+/// the ego and records it; it never ends the batch.
+#[derive(Debug, thiserror::Error)]
+#[error("agent {agent}: {message}")]
+pub struct AgentError {
+    pub agent: String,
+    pub message: String,
+}
+
+/// Anything that drives the ego.
+pub trait Agent: Send {
+    /// A short name (`expert`, `tat`, ...), used in logs and results.
+    fn name(&self) -> &str;
+    /// The sensors the runner must synthesise for it.
+    fn sensors(&self) -> Sensors;
+    /// A new route begins.
+    fn reset(&mut self, route: &RouteContext<'_>);
+    /// Decide this tick's control.
+    fn run_step(&mut self, input: &AgentInput<'_>) -> Result<AgentOutput, AgentError>;
+}
