@@ -14,7 +14,7 @@
 //! interleaved, each repeat in a rotated order, and the median of the repeats is
 //! reported.
 
-use crate::net::{EdgeFunction, Net, VClass};
+use crate::net::Net;
 use crate::provision::{project_root, venv_python, SumoInstall};
 use crate::scenario::{
     demand_xml, generate_routes, plan_route, DemandConfig, DemandEdges, GenConfig, PlanOptions,
@@ -230,21 +230,7 @@ fn prepare(
     dir: &Path,
 ) -> Result<Workload, BenchError> {
     std::fs::create_dir_all(dir)?;
-    let mut edges = DemandEdges::default();
-    for e in net
-        .edges()
-        .iter()
-        .filter(|e| e.function == EdgeFunction::Normal)
-    {
-        let lanes: Vec<_> = e.lanes.iter().map(|&l| net.lane(l)).collect();
-        let len = lanes.first().map(|l| l.length.0).unwrap_or(0.0);
-        if lanes.iter().any(|l| l.allows(VClass::Passenger)) {
-            edges.drive.push((e.id.clone(), len));
-        }
-        if lanes.iter().any(|l| l.allows(VClass::Pedestrian)) {
-            edges.walk.push((e.id.clone(), len));
-        }
-    }
+    let edges = DemandEdges::from_net(net);
     let demand = DemandConfig {
         vehicles,
         pedestrians: if edges.walk.is_empty() { 0 } else { persons },

@@ -19,6 +19,26 @@ pub struct DemandEdges {
     pub walk: Vec<(String, f64)>,
 }
 
+impl DemandEdges {
+    /// The normal edges of `net` a passenger car may drive on (any lane) and those a
+    /// pedestrian may walk on, with their first lane's length.
+    pub fn from_net(net: &crate::net::Net) -> Self {
+        use crate::net::{EdgeFunction, VClass};
+        let mut edges = DemandEdges::default();
+        for e in net.edges().iter().filter(|e| e.function == EdgeFunction::Normal) {
+            let lanes: Vec<_> = e.lanes.iter().map(|&l| net.lane(l)).collect();
+            let len = lanes.first().map(|l| l.length.0).unwrap_or(0.0);
+            if lanes.iter().any(|l| l.allows(VClass::Passenger)) {
+                edges.drive.push((e.id.clone(), len));
+            }
+            if lanes.iter().any(|l| l.allows(VClass::Pedestrian)) {
+                edges.walk.push((e.id.clone(), len));
+            }
+        }
+        edges
+    }
+}
+
 /// How much traffic, for how long, with which seed.
 #[derive(Clone, Debug)]
 pub struct DemandConfig {

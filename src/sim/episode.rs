@@ -1,0 +1,273 @@
+//! One route driven by one agent in a fresh SUMO.
+
+use super::snapshot::{world_from_subscriptions, CONTEXT_VARS_PERSON, CONTEXT_VARS_VEHICLE};
+use crate::agent::route_planner::{sparse_plan, RoutePlanner};
+use crate::agent::{Agent, AgentInput, RouteContext};
+use crate::control::{Control, EgoState, KinematicBicycle};
+use crate::eval::{FinishInfo, Infraction, RouteCriteria, RouteRecord, RouteStatus};
+use crate::geom::{Point2, Pose2};
+use crate::net::Net;
+use crate::scenario::{demand_xml, DemandConfig, DemandEdges, PlannedRoute, RouteSpec};
+use crate::traci::constants::TL_RED_YELLOW_GREEN_STATE;
+use crate::traci::subscription::{subscribe, subscribe_context, Domain};
+use crate::traci::vehicle::{self, AddVehicle, KeepRoute, MoveToXY};
+use crate::traci::{route, trafficlight, Sumo, SumoConfig, TraciError};
+use crate::units::{Meters, Seconds};
+use crate::world::Ego;
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+/// SUMO step, seconds (20 Hz, as the leaderboard).
+pub const STEP_LENGTH_S: f64 = 0.05;
+/// The ego's SUMO id.
+pub const EGO_ID: &str = "ego";
+/// moveToXY match threshold for the ego, metres: SUMO searches lanes within this
+/// radius at every placement, so it is kept small (the ego is on or near a lane).
+pub const EGO_MATCH_THRESHOLD_M: f64 = 10.0;
+/// Radius of the ego's context subscriptions, metres: the actors the world holds.
+pub const CONTEXT_RANGE_M: f64 = 80.0;
+
+/// The ego vehicle's body.
+#[derive(Clone, Debug)]
+pub struct EgoSpec {
+    /// Length, width, height, metres (a mid-size car, like CARLA's Lincoln MKZ).
+    pub length: f64,
+    pub width: f64,
+    pub height: f64,
+}
+
+impl Default for EgoSpec {
+    fn default() -> Self {
+        Self { length: 4.9, width: 2.1, height: 1.5 }
+    }
+}
+
+/// Background traffic.
+#[derive(Clone, Debug)]
+pub struct TrafficConfig {
+    pub vehicles: usize,
+    pub pedestrians: usize,
+}
+
+/// How an episode runs.
+#[derive(Clone, Debug)]
+pub struct EpisodeConfig {
+    pub net_path: PathBuf,
+    /// SUMO's `--seed` and the demand's seed (mixed with the route index).
+    pub seed: u64,
+    /// `None`: an empty town.
+    pub traffic: Option<TrafficConfig>,
+    pub ego: EgoSpec,
+    /// Watch it in sumo-gui.
+    pub gui: bool,
+    /// Where the episode's SUMO inputs are written.
+    pub work_dir: PathBuf,
+}
+
+/// What an episode produced.
+#[derive(Clone, Debug)]
+pub struct EpisodeOutcome {
+    pub record: RouteRecord,
+    /// The ego's centre, every tick.
+    pub driven: Vec<Point2>,
+    pub infractions: Vec<Infraction>,
+    /// Ticks the agent failed on (the ego braked instead).
+    pub agent_errors: usize,
+}
+
+/// What keeps an episode from starting at all (a crash mid-route is a record, not this).
+#[derive(Debug, thiserror::Error)]
+pub enum EpisodeError {
+    #[error("writing the episode's SUMO inputs in {dir}: {source}")]
+    Io { dir: String, source: std::io::Error },
+    #[error(transparent)]
+    Demand(#[from] crate::scenario::DemandError),
+}
+
+/// Drive `plan` (route `spec`, record `index`) with `agent`.
+///
+/// A SUMO that fails to start or dies mid-route gives a record with status
+/// "Failed - Simulation crashed" and the route completion reached so far.
+pub async fn run_episode(
+    net: &Net,
+    spec: &RouteSpec,
+    plan: &PlannedRoute,
+    agent: &mut dyn Agent,
+    cfg: &EpisodeConfig,
+    index: usize,
+) -> Result<EpisodeOutcome, EpisodeError> {
+    let wall = Instant::now();
+    let io = |source| EpisodeError::Io { dir: cfg.work_dir.display().to_string(), source };
+    std::fs::create_dir_all(&cfg.work_dir).map_err(io)?;
+    let route_seed = cfg.seed.wrapping_mul(1_000_003).wrapping_add(index as u64);
+    let mut sumo_cfg = SumoConfig::new(&cfg.net_path);
+    sumo_cfg.seed = cfg.seed;
+    sumo_cfg.gui = cfg.gui;
+    let ego_file = cfg.work_dir.join("ego.rou.xml");
+    std::fs::write(
+        &ego_file,
+        format!(
+            "<routes>\n  <vType id=\"tat_ego\" vClass=\"passenger\" length=\"{}\" width=\"{}\" height=\"{}\" color=\"1,0,0\"/>\n</routes>\n",
+            cfg.ego.length, cfg.ego.width, cfg.ego.height
+        ),
+    )
+    .map_err(io)?;
+    sumo_cfg.routes.push(ego_file);
+    if let Some(t) = &cfg.traffic {
+        let demand = DemandConfig {
+            vehicles: t.vehicles,
+            pedestrians: t.pedestrians,
+            duration_s: crate::eval::route_timeout(plan.length).0 + 60.0,
+            seed: route_seed,
+            ..DemandConfig::default()
+        };
+        let edges = DemandEdges::from_net(net);
+        let demand = if edges.walk.is_empty() { DemandConfig { pedestrians: 0, ..demand } } else { demand };
+        let path = cfg.work_dir.join("demand.rou.xml");
+        std::fs::write(&path, demand_xml(&edges, &demand)?).map_err(io)?;
+        sumo_cfg.routes.push(path);
+    }
+    // tat-sumo decides collisions itself; SUMO must not teleport or remove anyone.
+    sumo_cfg.extra_args = ["--collision.action", "warn", "--ignore-route-errors", "true", "--no-warnings", "true"]
+        .iter()
+        .map(|s| s.to_string())
+        .collect();
+    if cfg.gui {
+        sumo_cfg.extra_args.extend(["--start".to_string(), "true".to_string()]);
+    }
+
+    let mut criteria = RouteCriteria::new(net, plan);
+    let mut driven = Vec::new();
+    let mut agent_errors = 0;
+    let failure = drive(net, plan, agent, cfg, &sumo_cfg, &mut criteria, &mut driven, &mut agent_errors).await;
+    let record = criteria.clone().finish(FinishInfo {
+        index,
+        route_length: Meters(spec.keypoint_length()),
+        duration_system: Seconds(wall.elapsed().as_secs_f64()),
+        failure: failure.clone(),
+    });
+    if let Some(f) = failure {
+        tracing::warn!(route = %spec.id, status = f.as_str(), "route ended by a failure");
+    }
+    Ok(EpisodeOutcome { infractions: criteria.infractions().to_vec(), record, driven, agent_errors })
+}
+
+/// The tick loop; returns the failure that ended it, if any.
+#[allow(clippy::too_many_arguments)]
+async fn drive(
+    net: &Net,
+    plan: &PlannedRoute,
+    agent: &mut dyn Agent,
+    cfg: &EpisodeConfig,
+    sumo_cfg: &SumoConfig,
+    criteria: &mut RouteCriteria<'_>,
+    driven: &mut Vec<Point2>,
+    agent_errors: &mut usize,
+) -> Option<RouteStatus> {
+    let crashed = |e: TraciError, sumo: Option<&mut Sumo>| {
+        let tail = sumo.map(|s| s.output_tail()).unwrap_or_default();
+        tracing::warn!(error = %e, sumo_output = %tail, "SUMO failed");
+        Some(RouteStatus::SimulationCrashed)
+    };
+    let (mut sumo, mut c) = match Sumo::start(sumo_cfg).await {
+        Ok(v) => v,
+        Err(e) => return crashed(e, None),
+    };
+    let first = plan.dense[0];
+    let mut state = EgoState::at_rest(Pose2::new(first.p.x, first.p.y, first.yaw));
+    let ego_edge = net.edge(net.lane(plan.steps[0].lane).edge).id.clone();
+    let setup = async {
+        c.call(route::add("tat_ego_route", &[ego_edge.as_str()])).await?;
+        let mut add = AddVehicle::on_route("tat_ego_route");
+        add.type_id = "tat_ego";
+        add.depart_pos = "0";
+        c.call(vehicle::add(EGO_ID, add)).await?;
+        c.call(vehicle::set_speed_mode(EGO_ID, 0)).await?;
+        c.call(vehicle::set_lane_change_mode(EGO_ID, 0)).await?;
+        let tls = c.call(trafficlight::id_list()).await?;
+        for t in &tls {
+            c.call(subscribe(Domain::TRAFFIC_LIGHT, t, &[TL_RED_YELLOW_GREEN_STATE])).await?;
+        }
+        Ok::<_, TraciError>(())
+    };
+    if let Err(e) = setup.await {
+        return crashed(e, Some(&mut sumo));
+    }
+
+    let ctx = {
+        let sparse = sparse_plan(plan, net);
+        (sparse.clone(), RoutePlanner::transfuser(sparse))
+    };
+    let (sparse, planner) = ctx;
+    let Some(mut planner) = planner else { return Some(RouteStatus::SimulationCrashed) };
+    let route_ctx = RouteContext { net, route: plan, plan: &sparse };
+    agent.reset(&route_ctx);
+    let bicycle = KinematicBicycle::default();
+    let length = cfg.ego.length;
+    let place = |s: &EgoState| {
+        let (front, nav) = s.pose.to_sumo_front(Meters(length));
+        MoveToXY { match_threshold: EGO_MATCH_THRESHOLD_M, ..MoveToXY::new(front.x, front.y, nav.0, KeepRoute::EXACT) }
+    };
+    // Place the ego, step once, then subscribe around it (it must be in the net).
+    let placed = async {
+        let mut b = c.batch();
+        b.push(vehicle::move_to_xy(EGO_ID, place(&state)));
+        b.step();
+        b.send().await?;
+        c.call(subscribe_context(Domain::VEHICLE, EGO_ID, Domain::VEHICLE, CONTEXT_RANGE_M, &CONTEXT_VARS_VEHICLE))
+            .await?;
+        c.call(subscribe_context(Domain::VEHICLE, EGO_ID, Domain::PERSON, CONTEXT_RANGE_M, &CONTEXT_VARS_PERSON))
+            .await?;
+        let mut b = c.batch();
+        b.push(vehicle::move_to_xy(EGO_ID, place(&state)));
+        b.step();
+        b.send().await?;
+        Ok::<_, TraciError>(())
+    };
+    if let Err(e) = placed.await {
+        return crashed(e, Some(&mut sumo));
+    }
+
+    let mut time = 2.0 * STEP_LENGTH_S;
+    let max_ticks = ((criteria.timeout().0 + 10.0) / STEP_LENGTH_S) as usize;
+    for _tick in 0..max_ticks {
+        let ego = Ego {
+            pose: state.pose,
+            speed: state.speed,
+            length: cfg.ego.length,
+            width: cfg.ego.width,
+            height: cfg.ego.height,
+        };
+        let world = world_from_subscriptions(time, EGO_ID, ego, c.subscriptions());
+        driven.push(state.pose.position());
+        let outcome = criteria.tick(&world);
+        if outcome.terminate.is_some() {
+            return None;
+        }
+        let (target, command) = planner.run_step_ego(&state.pose);
+        let input = AgentInput { time, speed: state.speed, target, command, world: &world, route: route_ctx };
+        let control = match agent.run_step(&input) {
+            Ok(out) => out.control,
+            Err(e) => {
+                *agent_errors += 1;
+                tracing::warn!(error = %e, "agent failed; braking");
+                Control::STOP
+            }
+        };
+        bicycle.step(&mut state, &control, Seconds(STEP_LENGTH_S));
+        let mut b = c.batch();
+        b.push(vehicle::move_to_xy(EGO_ID, place(&state)));
+        b.step();
+        if let Err(e) = b.send().await {
+            return crashed(e, Some(&mut sumo));
+        }
+        time += STEP_LENGTH_S;
+    }
+    let _ = c.close().await;
+    None
+}
+
+/// A scratch directory for one route's SUMO inputs under `base`.
+pub fn route_work_dir(base: &Path, route_id: &str) -> PathBuf {
+    base.join(format!("route_{route_id}"))
+}

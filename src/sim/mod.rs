@@ -1,0 +1,13 @@
+//! One episode: SUMO with background traffic, the ego owned by tat-sumo (agent →
+//! controller → kinematic bicycle → moveToXY), the world snapshot, the leaderboard
+//! criteria, tick by tick at 20 Hz.
+//!
+//! Tick order (one TraCI message per tick; SUMO runs the step after the message's
+//! other commands): read the world left by the previous step → criteria → agent →
+//! vehicle model → queue the ego's placement (and scripted events) → step.
+
+mod episode;
+mod snapshot;
+
+pub use episode::{run_episode, EgoSpec, EpisodeConfig, EpisodeError, EpisodeOutcome, TrafficConfig};
+pub use snapshot::{world_from_subscriptions, CONTEXT_VARS_PERSON, CONTEXT_VARS_VEHICLE};
