@@ -13,6 +13,7 @@
 //!   lane-level routing; building the shipped towns.
 //! - [`scenario`]: route files (leaderboard XML), route generation, traffic demand.
 //! - [`world`]: one tick's snapshot (ego, actors as boxes, light states).
+//! - [`eval`]: leaderboard 1.0 criteria, penalties, scores, results.json and summary.md.
 //! - [`cli`]: clap commands turning arguments into validated configs.
 //!
 //! Terminology (SUMO's): an *edge* is a directed road, a *lane* one of its lanes
@@ -21,6 +22,7 @@
 //! around junctions; a *connection* joins a lane to a lane through a junction.
 
 pub mod cli;
+pub mod eval;
 pub mod geom;
 pub mod net;
 pub mod provision;
