@@ -20,7 +20,10 @@
 //!   road: it has mounted a curb (the corner is on a sidewalk, crossing or walking
 //!   area: `type=static.curb`) or left the road entirely (`type=static.terrain`,
 //!   where CARLA towns have buildings, fences and vegetation). The margin stands
-//!   for the shoulder a wheel can cross before touching a curb. CARLA drops hits
+//!   for the shoulder a wheel can cross before touching a curb. The hit is the tick a
+//!   corner leaves the paved road; staying off it is the same hit until all four
+//!   corners are back (CARLA's sensor reports impacts, and driving off the lanes is
+//!   what outside-route-lanes scores), and the leaderboard's latching applies on top. CARLA drops hits
 //!   on meshes typed `sidewalk`, but its sidewalks carry curbs, poles and props the
 //!   ego does hit; SUMO's carry nothing, so the curb itself counts. Like CARLA's map
 //!   mesh (actor id 0) these are never latched by id, only by location.
@@ -346,6 +349,8 @@ pub struct Collisions {
     last_id: Option<String>,
     collision_time: Option<f64>,
     registered: Vec<Point2>,
+    /// Whether every ego corner was on the paved road at the last tick.
+    on_road: bool,
 }
 
 impl Collisions {
@@ -355,6 +360,7 @@ impl Collisions {
             last_id: None,
             collision_time: None,
             registered: Vec::new(),
+            on_road: true,
         }
     }
 
@@ -389,7 +395,12 @@ impl Collisions {
                 Ground::Terrain => worst = Ground::Terrain,
             }
         }
+        // A layout hit is the moment the ego leaves the paved road; staying off it
+        // is the same hit (off-road driving is outside-route-lanes' business).
+        let onset = self.on_road && worst != Ground::Road;
+        self.on_road = worst == Ground::Road;
         match worst {
+            _ if !onset => {}
             Ground::Road => {}
             Ground::Curb => contacts.push((
                 InfractionKind::CollisionLayout,

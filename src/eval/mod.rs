@@ -131,3 +131,6 @@ mod tests {
         assert_eq!(py_location([1.0, -2.5, 0.0]), "(x=1.0, y=-2.5, z=0.0)");
     }
 }
+
+#[cfg(test)]
+mod criteria_tests;
