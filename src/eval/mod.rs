@@ -134,3 +134,5 @@ mod tests {
 
 #[cfg(test)]
 mod criteria_tests;
+#[cfg(test)]
+mod record_tests;
