@@ -173,11 +173,11 @@ impl RouteCompletion {
         let loc = world.ego.pose.position();
         let total = pts[pts.len() - 1].s;
         let end = (self.current + WINDOWS_SIZE + 1).min(pts.len());
-        for i in self.current..end {
-            if (loc - pts[i].p).dot(&forward(pts[i].yaw)) > 0.0 {
+        for (i, pt) in pts.iter().enumerate().take(end).skip(self.current) {
+            if (loc - pt.p).dot(&forward(pt.yaw)) > 0.0 {
                 self.current = i;
                 self.percentage = if total > 0.0 {
-                    100.0 * pts[i].s / total
+                    100.0 * pt.s / total
                 } else {
                     0.0
                 };
@@ -732,8 +732,10 @@ impl OutsideRouteLanes {
                     if pre_junction {
                         let yaw_actor = world.ego.pose.yaw.to_degrees();
                         let angle = (yaw_wp - yaw_actor).rem_euclid(360.0);
-                        self.wrong_lane_active = !(angle < MAX_ALLOWED_VEHICLE_ANGLE
-                            || angle > 360.0 - MAX_ALLOWED_VEHICLE_ANGLE);
+                        // Wrong unless within MAX_ALLOWED_VEHICLE_ANGLE of the lane either way.
+                        self.wrong_lane_active = (MAX_ALLOWED_VEHICLE_ANGLE
+                            ..=360.0 - MAX_ALLOWED_VEHICLE_ANGLE)
+                            .contains(&angle);
                     } else {
                         let angle = (pre_yaw - yaw_wp).rem_euclid(360.0);
                         if (MAX_ALLOWED_WAYPOINT_ANGLE..=360.0 - MAX_ALLOWED_WAYPOINT_ANGLE)

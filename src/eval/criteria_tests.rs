@@ -587,3 +587,26 @@ fn box_overlap() {
     assert!(!polygons_overlap(&a, &apart));
     assert!(!polygons_overlap(&a, &diag));
 }
+
+#[test]
+fn wrong_direction_after_a_junction() {
+    let net = tiny();
+    let r = route(&net);
+    for (yaw, wrong) in [
+        (std::f64::consts::PI, true),
+        (0.0, false),
+        (2.2, true),
+        (1.9, false),
+    ] {
+        let mut o = OutsideRouteLanes::default();
+        // In the junction (on :J_0_0), then on JE_1 with heading `yaw`.
+        o.tick(&world(0.0, Pose2::new(100.0, -3.2, 0.2), 5.0, ""), &net, &r);
+        assert!(!o.active());
+        o.tick(
+            &world(0.05, Pose2::new(150.0, -1.6, yaw), 5.0, ""),
+            &net,
+            &r,
+        );
+        assert_eq!(o.active(), wrong, "yaw {yaw}");
+    }
+}
