@@ -610,3 +610,47 @@ fn wrong_direction_after_a_junction() {
         assert_eq!(o.active(), wrong, "yaw {yaw}");
     }
 }
+
+fn town(name: &str) -> (Net, crate::scenario::RouteFile) {
+    let root = env!("CARGO_MANIFEST_DIR");
+    let net = Net::from_file(format!("{root}/sumo-nets/{name}.net.xml")).expect("town reads");
+    let routes = crate::scenario::RouteFile::read(
+        format!("{root}/routes/{name}_short.xml").as_ref(),
+        crate::scenario::Coords::Net,
+    )
+    .expect("routes read");
+    (net, routes)
+}
+
+/// On a real town, following the dense route through signalised junctions (lights
+/// unknown) scores 100: no layout hits, nothing outside the lanes.
+#[test]
+fn town05_routes_drive_clean() {
+    let (net, routes) = town("town05");
+    for spec in routes.routes.iter().take(4) {
+        let r = plan_route(&net, spec, &PlanOptions::default()).expect("plans");
+        let (inf, end, rec) = drive(&net, &r, 8.0, "");
+        assert!(inf.is_empty(), "route {}: {inf:?}", spec.id);
+        assert_eq!(end, Some(RouteStatus::Completed));
+        assert_eq!(rec.scores.score_composed.0, 100.0);
+    }
+}
+
+/// town07's stop-controlled approaches: rolling through at 8 m/s runs stops and
+/// nothing else.
+#[test]
+fn town07_rolling_through_stops() {
+    let (net, routes) = town("town07");
+    let mut stops = 0;
+    for spec in routes.routes.iter().take(4) {
+        let r = plan_route(&net, spec, &PlanOptions::default()).expect("plans");
+        let (inf, end, _) = drive(&net, &r, 8.0, "");
+        assert_eq!(end, Some(RouteStatus::Completed));
+        assert!(
+            inf.iter().all(|i| i.kind == InfractionKind::StopSign),
+            "{inf:?}"
+        );
+        stops += inf.len();
+    }
+    assert!(stops >= 3, "{stops}");
+}
