@@ -14,7 +14,9 @@
 //! - [`scenario`]: route files (leaderboard XML), route generation, traffic demand.
 //! - [`world`]: one tick's snapshot (ego, actors as boxes, light states).
 //! - [`control`]: Transfuser's PID waypoint controller; the kinematic bicycle model.
-//! - [`agent`]: the agent side: the route planner giving target points and commands.
+//! - [`agent`]: the `Agent` trait, the route planner giving target points and commands.
+//! - [`sim`]: one episode, tick by tick: SUMO, world snapshot, agent, vehicle model.
+//! - [`eval`]: leaderboard 1.0 criteria, penalties, scores, results.json and summary.md.
 //! - [`bench`]: measured speed beside the alternatives (`tat-sumo bench`).
 //! - [`cli`]: clap commands turning arguments into validated configs.
 //!
@@ -27,10 +29,12 @@ pub mod agent;
 pub mod bench;
 pub mod cli;
 pub mod control;
+pub mod eval;
 pub mod geom;
 pub mod net;
 pub mod provision;
 pub mod scenario;
+pub mod sim;
 pub mod traci;
 pub mod units;
 pub mod world;

@@ -14,7 +14,7 @@ use crate::traci::vehicle::{self, AddVehicle, KeepRoute, MoveToXY};
 use crate::traci::{route, trafficlight, Sumo, SumoConfig, TraciError};
 use crate::units::{Meters, Seconds};
 use crate::world::Ego;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::time::Instant;
 
 /// SUMO step, seconds (20 Hz, as the leaderboard).
@@ -117,7 +117,7 @@ pub async fn run_episode(
         let demand = DemandConfig {
             vehicles: t.vehicles,
             pedestrians: t.pedestrians,
-            duration_s: crate::eval::route_timeout(plan.length).0 + 60.0,
+            duration_s: crate::eval::criteria::route_timeout(plan.length).0 + 60.0,
             seed: route_seed,
             ..DemandConfig::default()
         };
@@ -265,9 +265,4 @@ async fn drive(
     }
     let _ = c.close().await;
     None
-}
-
-/// A scratch directory for one route's SUMO inputs under `base`.
-pub fn route_work_dir(base: &Path, route_id: &str) -> PathBuf {
-    base.join(format!("route_{route_id}"))
 }
