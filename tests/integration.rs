@@ -3,6 +3,7 @@
 mod net_info;
 mod net_route;
 mod routes;
+mod sim;
 mod towns;
 mod traci_mock;
 mod traci_sumo;

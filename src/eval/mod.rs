@@ -39,6 +39,7 @@
 //! # Ok(()) }
 //! ```
 
+pub mod batch;
 pub mod criteria;
 pub mod penalty;
 pub mod record;

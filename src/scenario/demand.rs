@@ -25,7 +25,11 @@ impl DemandEdges {
     pub fn from_net(net: &crate::net::Net) -> Self {
         use crate::net::{EdgeFunction, VClass};
         let mut edges = DemandEdges::default();
-        for e in net.edges().iter().filter(|e| e.function == EdgeFunction::Normal) {
+        for e in net
+            .edges()
+            .iter()
+            .filter(|e| e.function == EdgeFunction::Normal)
+        {
             let lanes: Vec<_> = e.lanes.iter().map(|&l| net.lane(l)).collect();
             let len = lanes.first().map(|l| l.length.0).unwrap_or(0.0);
             if lanes.iter().any(|l| l.allows(VClass::Passenger)) {

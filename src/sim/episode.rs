@@ -38,7 +38,11 @@ pub struct EgoSpec {
 
 impl Default for EgoSpec {
     fn default() -> Self {
-        Self { length: 4.9, width: 2.1, height: 1.5 }
+        Self {
+            length: 4.9,
+            width: 2.1,
+            height: 1.5,
+        }
     }
 }
 
@@ -97,7 +101,10 @@ pub async fn run_episode(
     index: usize,
 ) -> Result<EpisodeOutcome, EpisodeError> {
     let wall = Instant::now();
-    let io = |source| EpisodeError::Io { dir: cfg.work_dir.display().to_string(), source };
+    let io = |source| EpisodeError::Io {
+        dir: cfg.work_dir.display().to_string(),
+        source,
+    };
     std::fs::create_dir_all(&cfg.work_dir).map_err(io)?;
     let route_seed = cfg.seed.wrapping_mul(1_000_003).wrapping_add(index as u64);
     let mut sumo_cfg = SumoConfig::new(&cfg.net_path);
@@ -122,24 +129,50 @@ pub async fn run_episode(
             ..DemandConfig::default()
         };
         let edges = DemandEdges::from_net(net);
-        let demand = if edges.walk.is_empty() { DemandConfig { pedestrians: 0, ..demand } } else { demand };
+        let demand = if edges.walk.is_empty() {
+            DemandConfig {
+                pedestrians: 0,
+                ..demand
+            }
+        } else {
+            demand
+        };
         let path = cfg.work_dir.join("demand.rou.xml");
         std::fs::write(&path, demand_xml(&edges, &demand)?).map_err(io)?;
         sumo_cfg.routes.push(path);
     }
     // tat-sumo decides collisions itself; SUMO must not teleport or remove anyone.
-    sumo_cfg.extra_args = ["--collision.action", "warn", "--ignore-route-errors", "true", "--no-warnings", "true"]
-        .iter()
-        .map(|s| s.to_string())
-        .collect();
+    sumo_cfg.extra_args = [
+        "--collision.action",
+        "warn",
+        "--ignore-route-errors",
+        "true",
+        "--no-warnings",
+        "true",
+    ]
+    .iter()
+    .map(|s| s.to_string())
+    .collect();
     if cfg.gui {
-        sumo_cfg.extra_args.extend(["--start".to_string(), "true".to_string()]);
+        sumo_cfg
+            .extra_args
+            .extend(["--start".to_string(), "true".to_string()]);
     }
 
     let mut criteria = RouteCriteria::new(net, plan);
     let mut driven = Vec::new();
     let mut agent_errors = 0;
-    let failure = drive(net, plan, agent, cfg, &sumo_cfg, &mut criteria, &mut driven, &mut agent_errors).await;
+    let failure = drive(
+        net,
+        plan,
+        agent,
+        cfg,
+        &sumo_cfg,
+        &mut criteria,
+        &mut driven,
+        &mut agent_errors,
+    )
+    .await;
     let record = criteria.clone().finish(FinishInfo {
         index,
         route_length: Meters(spec.keypoint_length()),
@@ -149,7 +182,12 @@ pub async fn run_episode(
     if let Some(f) = failure {
         tracing::warn!(route = %spec.id, status = f.as_str(), "route ended by a failure");
     }
-    Ok(EpisodeOutcome { infractions: criteria.infractions().to_vec(), record, driven, agent_errors })
+    Ok(EpisodeOutcome {
+        infractions: criteria.infractions().to_vec(),
+        record,
+        driven,
+        agent_errors,
+    })
 }
 
 /// The tick loop; returns the failure that ended it, if any.
@@ -177,7 +215,8 @@ async fn drive(
     let mut state = EgoState::at_rest(Pose2::new(first.p.x, first.p.y, first.yaw));
     let ego_edge = net.edge(net.lane(plan.steps[0].lane).edge).id.clone();
     let setup = async {
-        c.call(route::add("tat_ego_route", &[ego_edge.as_str()])).await?;
+        c.call(route::add("tat_ego_route", &[ego_edge.as_str()]))
+            .await?;
         let mut add = AddVehicle::on_route("tat_ego_route");
         add.type_id = "tat_ego";
         add.depart_pos = "0";
@@ -186,7 +225,12 @@ async fn drive(
         c.call(vehicle::set_lane_change_mode(EGO_ID, 0)).await?;
         let tls = c.call(trafficlight::id_list()).await?;
         for t in &tls {
-            c.call(subscribe(Domain::TRAFFIC_LIGHT, t, &[TL_RED_YELLOW_GREEN_STATE])).await?;
+            c.call(subscribe(
+                Domain::TRAFFIC_LIGHT,
+                t,
+                &[TL_RED_YELLOW_GREEN_STATE],
+            ))
+            .await?;
         }
         Ok::<_, TraciError>(())
     };
@@ -199,14 +243,23 @@ async fn drive(
         (sparse.clone(), RoutePlanner::transfuser(sparse))
     };
     let (sparse, planner) = ctx;
-    let Some(mut planner) = planner else { return Some(RouteStatus::SimulationCrashed) };
-    let route_ctx = RouteContext { net, route: plan, plan: &sparse };
+    let Some(mut planner) = planner else {
+        return Some(RouteStatus::SimulationCrashed);
+    };
+    let route_ctx = RouteContext {
+        net,
+        route: plan,
+        plan: &sparse,
+    };
     agent.reset(&route_ctx);
     let bicycle = KinematicBicycle::default();
     let length = cfg.ego.length;
     let place = |s: &EgoState| {
         let (front, nav) = s.pose.to_sumo_front(Meters(length));
-        MoveToXY { match_threshold: EGO_MATCH_THRESHOLD_M, ..MoveToXY::new(front.x, front.y, nav.0, KeepRoute::EXACT) }
+        MoveToXY {
+            match_threshold: EGO_MATCH_THRESHOLD_M,
+            ..MoveToXY::new(front.x, front.y, nav.0, KeepRoute::EXACT)
+        }
     };
     // Place the ego, step once, then subscribe around it (it must be in the net).
     let placed = async {
@@ -214,10 +267,22 @@ async fn drive(
         b.push(vehicle::move_to_xy(EGO_ID, place(&state)));
         b.step();
         b.send().await?;
-        c.call(subscribe_context(Domain::VEHICLE, EGO_ID, Domain::VEHICLE, CONTEXT_RANGE_M, &CONTEXT_VARS_VEHICLE))
-            .await?;
-        c.call(subscribe_context(Domain::VEHICLE, EGO_ID, Domain::PERSON, CONTEXT_RANGE_M, &CONTEXT_VARS_PERSON))
-            .await?;
+        c.call(subscribe_context(
+            Domain::VEHICLE,
+            EGO_ID,
+            Domain::VEHICLE,
+            CONTEXT_RANGE_M,
+            &CONTEXT_VARS_VEHICLE,
+        ))
+        .await?;
+        c.call(subscribe_context(
+            Domain::VEHICLE,
+            EGO_ID,
+            Domain::PERSON,
+            CONTEXT_RANGE_M,
+            &CONTEXT_VARS_PERSON,
+        ))
+        .await?;
         let mut b = c.batch();
         b.push(vehicle::move_to_xy(EGO_ID, place(&state)));
         b.step();
@@ -245,7 +310,14 @@ async fn drive(
             return None;
         }
         let (target, command) = planner.run_step_ego(&state.pose);
-        let input = AgentInput { time, speed: state.speed, target, command, world: &world, route: route_ctx };
+        let input = AgentInput {
+            time,
+            speed: state.speed,
+            target,
+            command,
+            world: &world,
+            route: route_ctx,
+        };
         let control = match agent.run_step(&input) {
             Ok(out) => out.control,
             Err(e) => {

@@ -9,5 +9,7 @@
 mod episode;
 mod snapshot;
 
-pub use episode::{run_episode, EgoSpec, EpisodeConfig, EpisodeError, EpisodeOutcome, TrafficConfig};
+pub use episode::{
+    run_episode, EgoSpec, EpisodeConfig, EpisodeError, EpisodeOutcome, TrafficConfig,
+};
 pub use snapshot::{world_from_subscriptions, CONTEXT_VARS_PERSON, CONTEXT_VARS_VEHICLE};

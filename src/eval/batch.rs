@@ -1,0 +1,234 @@
+//! The batch runner: a route set driven with `jobs` SUMO instances in parallel,
+//! `results.json` rewritten (atomically) after every route so a stopped run resumes
+//! where it stopped, shards for many machines.
+//!
+//! Record `index` = the route's position in its file, so shards of one file and an
+//! unsharded run give the same indices and merge into the same results.
+
+use super::{summary_markdown, Results, RouteRecord};
+use crate::agent::Agent;
+use crate::net::Net;
+use crate::scenario::{plan_route, PlanError, PlanOptions, PlannedRoute, RouteFile};
+use crate::sim::{run_episode, EpisodeConfig, EpisodeOutcome};
+use std::collections::VecDeque;
+use std::path::{Path, PathBuf};
+use std::sync::{mpsc, Arc, Mutex};
+
+/// One machine's share of a route set: routes whose position `i` has `i % count == index`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Shard {
+    pub index: usize,
+    pub count: usize,
+}
+
+impl Shard {
+    /// Parse `I/N` (0 ≤ I < N).
+    pub fn parse(s: &str) -> Result<Shard, String> {
+        let (i, n) = s
+            .split_once('/')
+            .ok_or_else(|| format!("--shard {s}: expected I/N, e.g. 0/4"))?;
+        let (index, count) = (
+            i.trim()
+                .parse::<usize>()
+                .map_err(|_| format!("--shard {s}: I is not a number"))?,
+            n.trim()
+                .parse::<usize>()
+                .map_err(|_| format!("--shard {s}: N is not a number"))?,
+        );
+        if count == 0 || index >= count {
+            return Err(format!("--shard {s}: expected 0 <= I < N"));
+        }
+        Ok(Shard { index, count })
+    }
+
+    pub fn contains(&self, position: usize) -> bool {
+        position % self.count == self.index
+    }
+}
+
+/// A batch evaluation.
+#[derive(Clone, Debug)]
+pub struct BatchConfig {
+    pub routes: RouteFile,
+    pub net_path: PathBuf,
+    /// The episode settings (its `work_dir` is the base under which each route gets one).
+    pub episode: EpisodeConfig,
+    pub jobs: usize,
+    pub resume: bool,
+    pub shard: Option<Shard>,
+    pub out_dir: PathBuf,
+    /// Only these route ids (all when empty).
+    pub only: Vec<String>,
+}
+
+/// What stops a batch before or between routes (a crashed route is a record).
+#[derive(Debug, thiserror::Error)]
+pub enum BatchError {
+    #[error(transparent)]
+    Net(#[from] crate::net::NetError),
+    #[error("{file}:{line}: {source}")]
+    Plan {
+        file: String,
+        line: u32,
+        source: PlanError,
+    },
+    #[error(transparent)]
+    Results(#[from] super::ResultsError),
+    #[error("writing {path}: {source}")]
+    Io {
+        path: String,
+        source: std::io::Error,
+    },
+    #[error("route {route}: {source}")]
+    Episode {
+        route: String,
+        source: crate::sim::EpisodeError,
+    },
+    #[error("no route matches {0:?}")]
+    NoRoutes(Vec<String>),
+}
+
+/// Called with each finished route (for progress output and pictures).
+pub type OnRoute<'a> = dyn Fn(&RouteRecord, &EpisodeOutcome, &PlannedRoute, &Net) + Sync + 'a;
+
+/// Run the batch; returns the results as written to `out_dir/results.json`.
+pub fn run_batch(
+    cfg: &BatchConfig,
+    make_agent: &(dyn Fn() -> Box<dyn Agent> + Sync),
+    on_route: &OnRoute<'_>,
+) -> Result<Results, BatchError> {
+    let net = Net::from_file(&cfg.net_path)?;
+    let file_name = cfg
+        .routes
+        .path
+        .as_ref()
+        .map(|p| p.display().to_string())
+        .unwrap_or_default();
+    // Plan every route first: a route that cannot be driven is bad input, said at once.
+    let mut planned = Vec::new();
+    for (pos, spec) in cfg.routes.routes.iter().enumerate() {
+        if !cfg.only.is_empty() && !cfg.only.contains(&spec.id) {
+            continue;
+        }
+        if cfg.shard.is_some_and(|s| !s.contains(pos)) {
+            continue;
+        }
+        let p =
+            plan_route(&net, spec, &PlanOptions::default()).map_err(|source| BatchError::Plan {
+                file: file_name.clone(),
+                line: spec.line,
+                source,
+            })?;
+        planned.push((pos, spec.clone(), p));
+    }
+    if planned.is_empty() && !cfg.only.is_empty() {
+        return Err(BatchError::NoRoutes(cfg.only.clone()));
+    }
+    std::fs::create_dir_all(&cfg.out_dir).map_err(|source| BatchError::Io {
+        path: cfg.out_dir.display().to_string(),
+        source,
+    })?;
+    let results_path = cfg.out_dir.join("results.json");
+    let mut results = if cfg.resume {
+        Results::read_or_new(&results_path, planned.len())?
+    } else {
+        Results::new(planned.len())
+    };
+    results.progress[1] = planned.len();
+    results.sensors = vec![format!("tat-sumo:{}", make_agent().name())];
+    let todo: VecDeque<usize> = (0..planned.len())
+        .filter(|&k| results.record(planned[k].0).is_none())
+        .collect();
+    if cfg.resume {
+        tracing::info!(
+            done = planned.len() - todo.len(),
+            left = todo.len(),
+            "resuming"
+        );
+    }
+    write_outputs(&results, &cfg.out_dir)?;
+    let queue = Arc::new(Mutex::new(todo));
+    let (tx, rx) = mpsc::channel::<Result<(usize, EpisodeOutcome), BatchError>>();
+    let jobs = cfg.jobs.max(1);
+    std::thread::scope(|scope| -> Result<(), BatchError> {
+        for _ in 0..jobs {
+            let (queue, tx, net, planned) = (queue.clone(), tx.clone(), &net, &planned);
+            scope.spawn(move || {
+                let rt = match tokio::runtime::Builder::new_current_thread()
+                    .enable_all()
+                    .build()
+                {
+                    Ok(rt) => rt,
+                    Err(e) => {
+                        let _ = tx.send(Err(BatchError::Io {
+                            path: "tokio runtime".into(),
+                            source: e,
+                        }));
+                        return;
+                    }
+                };
+                loop {
+                    let Some(k) = queue.lock().unwrap_or_else(|e| e.into_inner()).pop_front()
+                    else {
+                        break;
+                    };
+                    let (pos, spec, plan) = &planned[k];
+                    let mut agent = make_agent();
+                    let mut ep = cfg.episode.clone();
+                    ep.work_dir = cfg.episode.work_dir.join(format!("route_{pos}"));
+                    let out = rt
+                        .block_on(run_episode(net, spec, plan, agent.as_mut(), &ep, *pos))
+                        .map(|o| (k, o))
+                        .map_err(|source| BatchError::Episode {
+                            route: spec.id.clone(),
+                            source,
+                        });
+                    if tx.send(out).is_err() {
+                        break;
+                    }
+                }
+            });
+        }
+        drop(tx);
+        for msg in rx {
+            let (k, outcome) = msg?;
+            let (_, _, plan) = &planned[k];
+            on_route(&outcome.record, &outcome, plan, &net);
+            results.upsert(outcome.record.clone());
+            write_outputs(&results, &cfg.out_dir)?;
+        }
+        Ok(())
+    })?;
+    Ok(results)
+}
+
+fn write_outputs(results: &Results, dir: &Path) -> Result<(), BatchError> {
+    results.write(&dir.join("results.json"))?;
+    let md = dir.join("summary.md");
+    let tmp = dir.join(".summary.md.tmp");
+    std::fs::write(&tmp, summary_markdown(results))
+        .and_then(|_| std::fs::rename(&tmp, &md))
+        .map_err(|source| BatchError::Io {
+            path: md.display().to_string(),
+            source,
+        })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn shards_are_disjoint_and_cover_everything() {
+        let shards: Vec<Shard> = (0..3)
+            .map(|i| Shard::parse(&format!("{i}/3")).unwrap())
+            .collect();
+        for pos in 0..100 {
+            assert_eq!(shards.iter().filter(|s| s.contains(pos)).count(), 1);
+        }
+        assert!(Shard::parse("3/3").is_err());
+        assert!(Shard::parse("a/3").is_err());
+        assert!(Shard::parse("1").is_err());
+        assert!(Shard::parse("0/0").is_err());
+    }
+}

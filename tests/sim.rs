@@ -1,0 +1,145 @@
+//! The closed loop in real SUMO: the ego placed by tat-sumo, SUMO's traffic reacting
+//! to it, episodes scored by the criteria.
+
+use crate::util::root;
+use tat_sumo::agent::{Agent, AgentError, AgentInput, AgentOutput, RouteContext, Sensors};
+use tat_sumo::control::Control;
+use tat_sumo::geom::Point2;
+use tat_sumo::net::Net;
+use tat_sumo::scenario::{plan_route, Coords, PlanOptions, RouteFile};
+use tat_sumo::sim::{run_episode, EgoSpec, EpisodeConfig};
+use tat_sumo::traci::subscription::Domain;
+use tat_sumo::traci::vehicle::{self, AddVehicle, KeepRoute, MoveToXY};
+use tat_sumo::traci::{route, Sumo, SumoConfig};
+use tat_sumo::units::Meters;
+
+/// An agent that never moves.
+pub struct StandStill;
+
+impl Agent for StandStill {
+    fn name(&self) -> &str {
+        "stand-still"
+    }
+    fn sensors(&self) -> Sensors {
+        Sensors::default()
+    }
+    fn reset(&mut self, _: &RouteContext<'_>) {}
+    fn run_step(&mut self, _: &AgentInput<'_>) -> Result<AgentOutput, AgentError> {
+        Ok(AgentOutput {
+            control: Control::STOP,
+            waypoints: vec![],
+        })
+    }
+}
+
+/// A car behind the stopped ego stops behind it: SUMO's traffic sees an ego that
+/// tat-sumo places with moveToXY (keepRoute=2) every step.
+#[tokio::test]
+async fn car_behind_a_stopped_ego_stops_behind_it() {
+    let net_path = root().join("sumo-nets/town05.net.xml");
+    let net = Net::from_file(&net_path).unwrap();
+    let file = RouteFile::read(&root().join("routes/town05_short.xml"), Coords::Net).unwrap();
+    let plan = plan_route(&net, &file.routes[0], &PlanOptions::default()).unwrap();
+    // The ego stands 60 m into the route's first lane (or its end, if shorter).
+    let lane0 = net.lane(plan.steps[0].lane);
+    let ego_pos = (plan.steps[0].from + 60.0).min(lane0.length.0 - 5.0);
+    let edge = net.edge(lane0.edge).id.clone();
+    let ego_len = EgoSpec::default().length;
+    let centre = lane0.point_at(ego_pos - ego_len / 2.0);
+    let yaw = lane0.shape.yaw_at(lane0.shape_s(ego_pos));
+    let pose = tat_sumo::geom::Pose2::new(centre.x, centre.y, yaw);
+    let (front, nav) = pose.to_sumo_front(Meters(ego_len));
+
+    let (mut _sumo, mut c) = Sumo::start(&SumoConfig::new(&net_path)).await.unwrap();
+    c.call(route::add("r", &[edge.as_str()])).await.unwrap();
+    c.call(vehicle::add("ego", AddVehicle::on_route("r")))
+        .await
+        .unwrap();
+    c.call(vehicle::set_speed_mode("ego", 0)).await.unwrap();
+    let place = MoveToXY {
+        match_threshold: 10.0,
+        ..MoveToXY::new(front.x, front.y, nav.0, KeepRoute::EXACT)
+    };
+    for _ in 0..5 {
+        let mut b = c.batch();
+        b.push(vehicle::move_to_xy("ego", place));
+        b.step();
+        b.send().await.unwrap();
+    }
+    // A follower on the same lane, behind the ego, at speed.
+    let mut add = AddVehicle::on_route("r");
+    add.depart_lane = Box::leak(lane0.index.to_string().into_boxed_str());
+    add.depart_pos = "0";
+    add.depart_speed = "max";
+    c.call(vehicle::add("follower", add)).await.unwrap();
+    // It may not simply change lanes to pass.
+    c.call(vehicle::set_lane_change_mode("follower", 0))
+        .await
+        .unwrap();
+    c.call(tat_sumo::traci::subscription::subscribe(
+        Domain::VEHICLE,
+        "follower",
+        &[
+            tat_sumo::traci::constants::VAR_LANEPOSITION,
+            tat_sumo::traci::constants::VAR_SPEED,
+        ],
+    ))
+    .await
+    .unwrap();
+    let mut last = (0.0, 0.0);
+    for _ in 0..(40.0 / 0.05) as usize {
+        let mut b = c.batch();
+        b.push(vehicle::move_to_xy("ego", place));
+        b.step();
+        let r = b.send().await.unwrap();
+        if let Some(v) = r.subscriptions().vars(Domain::VEHICLE, "follower") {
+            let pos = v.f64(tat_sumo::traci::constants::VAR_LANEPOSITION).unwrap();
+            let speed = v.f64(tat_sumo::traci::constants::VAR_SPEED).unwrap();
+            // Its front never reaches the ego's rear.
+            assert!(
+                pos < ego_pos - ego_len,
+                "follower at {pos} passed into the ego (rear at {})",
+                ego_pos - ego_len
+            );
+            last = (pos, speed);
+        }
+    }
+    assert!(
+        last.1 < 0.1,
+        "the follower is still moving at {} m/s",
+        last.1
+    );
+    let gap = ego_pos - ego_len - last.0;
+    assert!(gap > 0.5 && gap < 10.0, "it stopped {gap} m behind the ego");
+}
+
+/// An agent that never moves is blocked after 180 s of game time: the route ends with
+/// "Failed - Agent got blocked", one infraction, RC 0.
+#[tokio::test]
+async fn standing_still_is_blocked_after_180_s() {
+    let net_path = root().join("sumo-nets/town05.net.xml");
+    let net = Net::from_file(&net_path).unwrap();
+    let file = RouteFile::read(&root().join("routes/town05_long.xml"), Coords::Net).unwrap();
+    let spec = &file.routes[0];
+    let plan = plan_route(&net, spec, &PlanOptions::default()).unwrap();
+    let dir = tempfile::tempdir().unwrap();
+    let cfg = EpisodeConfig {
+        net_path,
+        seed: 1,
+        traffic: None,
+        ego: EgoSpec::default(),
+        gui: false,
+        work_dir: dir.path().to_path_buf(),
+    };
+    let out = run_episode(&net, spec, &plan, &mut StandStill, &cfg, 0)
+        .await
+        .unwrap();
+    assert_eq!(out.record.status.as_str(), "Failed - Agent got blocked");
+    assert_eq!(out.record.infractions.vehicle_blocked.len(), 1);
+    assert_eq!(out.record.scores.score_route.0, 0.0);
+    let t = out.record.meta.duration_game;
+    assert!((180.0..181.5).contains(&t), "blocked at {t} s");
+    // It never moved.
+    assert!(out.driven.iter().all(|p| (p - out.driven[0]).norm() < 1e-9));
+    let _ = Point2::origin();
+}
