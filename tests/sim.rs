@@ -130,6 +130,8 @@ async fn standing_still_is_blocked_after_180_s() {
         ego: EgoSpec::default(),
         gui: false,
         work_dir: dir.path().to_path_buf(),
+        extra_routes: Vec::new(),
+        additional: Vec::new(),
     };
     let out = run_episode(&net, spec, &plan, &mut StandStill, &cfg, 0)
         .await

@@ -66,6 +66,10 @@ pub struct EpisodeConfig {
     pub gui: bool,
     /// Where the episode's SUMO inputs are written.
     pub work_dir: PathBuf,
+    /// More SUMO route files (e.g. parked or stopped vehicles a scenario needs).
+    pub extra_routes: Vec<PathBuf>,
+    /// SUMO additional files (e.g. traffic-light programs a scenario pins).
+    pub additional: Vec<PathBuf>,
 }
 
 /// What an episode produced.
@@ -141,6 +145,8 @@ pub async fn run_episode(
         std::fs::write(&path, demand_xml(&edges, &demand)?).map_err(io)?;
         sumo_cfg.routes.push(path);
     }
+    sumo_cfg.routes.extend(cfg.extra_routes.iter().cloned());
+    sumo_cfg.additional.extend(cfg.additional.iter().cloned());
     // tat-sumo decides collisions itself; SUMO must not teleport or remove anyone.
     sumo_cfg.extra_args = [
         "--collision.action",

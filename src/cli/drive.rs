@@ -1,0 +1,241 @@
+//! `tat-sumo run`, `tat-sumo eval`, `tat-sumo merge`: driving routes and scoring them.
+
+use super::net::resolve_net;
+use crate::agent::Agent;
+use crate::eval::batch::{run_batch, BatchConfig, Shard};
+use crate::eval::{merge, summary_markdown, Results};
+use crate::net::{Net, NetInfo};
+use crate::scenario::{Coords, RouteFile};
+use crate::sim::{EgoSpec, EpisodeConfig, TrafficConfig};
+use anyhow::{bail, Context};
+use clap::Args;
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+/// Arguments shared by `run` and `eval`.
+#[derive(Debug, Args)]
+pub struct DriveArgs {
+    /// The agent: `expert` (privileged rule-based driver).
+    #[arg(long, default_value = "expert")]
+    pub agent: String,
+    /// Seed of SUMO and of the background traffic.
+    #[arg(long, default_value_t = 0)]
+    pub seed: u64,
+    /// The route file is in CARLA world coordinates (netOffset and flipped y applied).
+    #[arg(long)]
+    pub carla_coords: bool,
+    /// Background vehicles (default: the leaderboard's density, scaled to the net).
+    #[arg(long)]
+    pub vehicles: Option<usize>,
+    /// Pedestrians (default: half the vehicles).
+    #[arg(long)]
+    pub pedestrians: Option<usize>,
+    /// No background traffic at all.
+    #[arg(long)]
+    pub no_traffic: bool,
+}
+
+#[derive(Debug, Args)]
+pub struct RunArgs {
+    /// A town name (`town05`) or a path to a `.net.xml`.
+    #[arg(long, default_value = "town05")]
+    pub net: String,
+    /// The route to drive (default: the first of the file).
+    #[arg(long)]
+    pub route: Option<String>,
+    /// The route file (default: `routes/<net>_short.xml`).
+    #[arg(long)]
+    pub routes: Option<PathBuf>,
+    /// Output directory (default: `out/run-<net>-<route>`).
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+    /// Watch it in sumo-gui.
+    #[arg(long)]
+    pub gui: bool,
+    #[command(flatten)]
+    pub drive: DriveArgs,
+}
+
+#[derive(Debug, Args)]
+pub struct EvalArgs {
+    /// The route file (leaderboard XML).
+    #[arg(long)]
+    pub routes: PathBuf,
+    /// A town name or a path (default: the `town` of the file's first route).
+    #[arg(long)]
+    pub net: Option<String>,
+    /// SUMO instances in parallel.
+    #[arg(long, default_value_t = 1)]
+    pub jobs: usize,
+    /// Continue a stopped run: routes already in OUT/results.json are skipped.
+    #[arg(long)]
+    pub resume: bool,
+    /// Run only this machine's share `I/N` of the routes (routes at positions i with i % N == I).
+    #[arg(long)]
+    pub shard: Option<String>,
+    /// Only these route ids.
+    #[arg(long = "route")]
+    pub only: Vec<String>,
+    #[arg(long)]
+    pub out: PathBuf,
+    #[command(flatten)]
+    pub drive: DriveArgs,
+}
+
+#[derive(Debug, Args)]
+pub struct MergeArgs {
+    /// Output directories of shards (each holding a results.json).
+    #[arg(required = true)]
+    pub dirs: Vec<PathBuf>,
+    #[arg(long)]
+    pub out: PathBuf,
+}
+
+/// Make an agent by name.
+pub fn make_agent(name: &str) -> anyhow::Result<Box<dyn Agent>> {
+    match name {
+        "expert" => Ok(Box::new(crate::agent::expert::ExpertAgent::default())),
+        other => bail!("--agent {other}: unknown agent (expected one of: expert)"),
+    }
+}
+
+/// Background vehicles per kilometre of drivable lane: the leaderboard's 120
+/// vehicles in Town05, spread over our town05's lanes.
+const VEHICLES_PER_LANE_KM: f64 = 6.3;
+/// The most background vehicles the default puts in any net (Town04's 200).
+const MAX_DEFAULT_VEHICLES: usize = 200;
+
+fn traffic(args: &DriveArgs, net: &Net) -> Option<TrafficConfig> {
+    if args.no_traffic {
+        return None;
+    }
+    let km = NetInfo::of(net).drivable_km;
+    let vehicles = args
+        .vehicles
+        .unwrap_or_else(|| ((km * VEHICLES_PER_LANE_KM).round() as usize).min(MAX_DEFAULT_VEHICLES));
+    let pedestrians = args.pedestrians.unwrap_or(vehicles / 2);
+    Some(TrafficConfig { vehicles, pedestrians })
+}
+
+fn batch_config(
+    drive: &DriveArgs,
+    routes: RouteFile,
+    net_path: PathBuf,
+    net: &Net,
+    out: PathBuf,
+    gui: bool,
+) -> BatchConfig {
+    BatchConfig {
+        routes,
+        episode: EpisodeConfig {
+            net_path: net_path.clone(),
+            seed: drive.seed,
+            traffic: traffic(drive, net),
+            ego: EgoSpec::default(),
+            gui,
+            work_dir: out.join("sumo"),
+            extra_routes: Vec::new(),
+            additional: Vec::new(),
+        },
+        net_path,
+        jobs: 1,
+        resume: false,
+        shard: None,
+        out_dir: out,
+        only: Vec::new(),
+    }
+}
+
+fn read_routes(path: &Path, net: &Net, carla: bool) -> anyhow::Result<RouteFile> {
+    let coords = if carla {
+        Coords::Carla { net_offset: crate::geom::Vector2::from(net.location.net_offset) }
+    } else {
+        Coords::Net
+    };
+    Ok(RouteFile::read(path, coords)?)
+}
+
+fn print_record(r: &crate::eval::RouteRecord) {
+    println!(
+        "route {}: {}  DS {:.2}  RC {:.2}  IS {:.3}  ({:.1} s game time, {:.1} s wall)",
+        r.route_id, r.status.as_str(), r.scores.score_composed.0, r.scores.score_route.0, r.scores.score_penalty.0,
+        r.meta.duration_game, r.meta.duration_system
+    );
+    for kind in crate::eval::InfractionKind::ALL {
+        for m in r.infractions.get(kind) {
+            println!("    {}: {m}", kind.key());
+        }
+    }
+}
+
+pub fn run(args: RunArgs) -> anyhow::Result<ExitCode> {
+    let net_path = resolve_net(&args.net);
+    let net = Net::from_file(&net_path)?;
+    let routes_path = match &args.routes {
+        Some(p) => p.clone(),
+        None => {
+            let stem = Path::new(&args.net).file_stem().and_then(|s| s.to_str()).unwrap_or("net");
+            let stem = stem.trim_end_matches(".net");
+            crate::provision::project_root().join("routes").join(format!("{stem}_short.xml"))
+        }
+    };
+    let routes = read_routes(&routes_path, &net, args.drive.carla_coords)
+        .with_context(|| format!("no route file for --net {} (pass --routes FILE)", args.net))?;
+    let route_id = args.route.clone().unwrap_or_else(|| routes.routes[0].id.clone());
+    if routes.get(&route_id).is_none() {
+        bail!("--route {route_id}: no such route in {}", routes_path.display());
+    }
+    let out = args.out.clone().unwrap_or_else(|| {
+        let stem = net_path.file_stem().and_then(|s| s.to_str()).unwrap_or("net").trim_end_matches(".net").to_string();
+        PathBuf::from("out").join(format!("run-{stem}-{route_id}"))
+    });
+    make_agent(&args.drive.agent)?;
+    let mut cfg = batch_config(&args.drive, routes, net_path, &net, out.clone(), args.gui);
+    cfg.only = vec![route_id];
+    eprintln!("driving route {} of {} with the {} agent ...", cfg.only[0], routes_path.display(), args.drive.agent);
+    let agent = args.drive.agent.clone();
+    let make = move || make_agent(&agent).expect("checked above");
+    let results = run_batch(&cfg, &make, &|rec, _out, _plan, _net| print_record(rec))?;
+    println!("results: {}", out.join("results.json").display());
+    Ok(if results.records.is_empty() { ExitCode::from(1) } else { ExitCode::SUCCESS })
+}
+
+pub fn eval(args: EvalArgs) -> anyhow::Result<ExitCode> {
+    let (net_path, net, _) = super::routes::load(&args.routes, args.net.as_deref(), false)?;
+    let routes = read_routes(&args.routes, &net, args.drive.carla_coords)?;
+    make_agent(&args.drive.agent)?;
+    let mut cfg = batch_config(&args.drive, routes, net_path, &net, args.out.clone(), false);
+    cfg.jobs = args.jobs.max(1);
+    cfg.resume = args.resume;
+    cfg.only = args.only.clone();
+    cfg.shard = args.shard.as_deref().map(Shard::parse).transpose().map_err(anyhow::Error::msg)?;
+    let agent = args.drive.agent.clone();
+    let make = move || make_agent(&agent).expect("checked above");
+    let results = run_batch(&cfg, &make, &|rec, _out, _plan, _net| print_record(rec))?;
+    if let Some(g) = &results.global_record {
+        println!(
+            "{} routes: DS {:.2}  RC {:.2}  IS {:.3}",
+            results.records.len(),
+            g.scores.score_composed.0,
+            g.scores.score_route.0,
+            g.scores.score_penalty.0
+        );
+    }
+    println!("results: {}", args.out.join("results.json").display());
+    Ok(ExitCode::SUCCESS)
+}
+
+pub fn merge_dirs(args: MergeArgs) -> anyhow::Result<ExitCode> {
+    let parts = args
+        .dirs
+        .iter()
+        .map(|d| Results::read(&d.join("results.json")))
+        .collect::<Result<Vec<_>, _>>()?;
+    let merged = merge(&parts);
+    std::fs::create_dir_all(&args.out).with_context(|| format!("creating {}", args.out.display()))?;
+    merged.write(&args.out.join("results.json"))?;
+    std::fs::write(args.out.join("summary.md"), summary_markdown(&merged))
+        .with_context(|| format!("writing {}", args.out.join("summary.md").display()))?;
+    println!("{} records from {} parts: {}", merged.records.len(), parts.len(), args.out.join("results.json").display());
+    Ok(ExitCode::SUCCESS)
+}
