@@ -145,3 +145,85 @@ async fn standing_still_is_blocked_after_180_s() {
     assert!(out.driven.iter().all(|p| (p - out.driven[0]).norm() < 1e-9));
     let _ = Point2::origin();
 }
+
+/// Stands still, and on route "0" kills its SUMO (found by the work directory in its
+/// command line) after 2 s of game time.
+struct KillSumo {
+    kill: bool,
+    work_dir: std::path::PathBuf,
+}
+
+impl Agent for KillSumo {
+    fn name(&self) -> &str {
+        "kill-sumo"
+    }
+    fn sensors(&self) -> Sensors {
+        Sensors::default()
+    }
+    fn reset(&mut self, route: &RouteContext<'_>) {
+        self.kill = route.route.id == "0";
+    }
+    fn run_step(&mut self, input: &AgentInput<'_>) -> Result<AgentOutput, AgentError> {
+        if self.kill && input.time > 2.0 {
+            let pattern = self.work_dir.join("route_0").display().to_string();
+            let _ = std::process::Command::new("pkill")
+                .args(["-KILL", "-f", &pattern])
+                .status();
+            self.kill = false;
+        }
+        Ok(AgentOutput {
+            control: Control::STOP,
+            waypoints: vec![],
+        })
+    }
+}
+
+/// A SUMO killed mid-route: that route is recorded as "Failed - Simulation crashed",
+/// the batch goes on with the next route, and results.json holds both.
+#[test]
+fn a_sumo_killed_mid_route_is_recorded_and_the_batch_goes_on() {
+    use tat_sumo::eval::batch::{run_batch, BatchConfig};
+    let net_path = root().join("sumo-nets/town05.net.xml");
+    let mut routes = RouteFile::read(&root().join("routes/town05_short.xml"), Coords::Net).unwrap();
+    routes.routes.truncate(2);
+    let dir = tempfile::tempdir().unwrap();
+    let work = dir.path().join("sumo");
+    let cfg = BatchConfig {
+        routes,
+        net_path: net_path.clone(),
+        episode: EpisodeConfig {
+            net_path,
+            seed: 3,
+            traffic: None,
+            ego: EgoSpec::default(),
+            gui: false,
+            work_dir: work.clone(),
+            extra_routes: Vec::new(),
+            additional: Vec::new(),
+        },
+        jobs: 1,
+        resume: false,
+        shard: None,
+        out_dir: dir.path().join("out"),
+        only: Vec::new(),
+    };
+    let make = || {
+        Box::new(KillSumo {
+            kill: false,
+            work_dir: work.clone(),
+        }) as Box<dyn Agent>
+    };
+    let results = run_batch(&cfg, &make, &|_, _, _, _| {}).unwrap();
+    assert_eq!(results.records.len(), 2);
+    assert_eq!(
+        results.records[0].status.as_str(),
+        "Failed - Simulation crashed"
+    );
+    assert_ne!(
+        results.records[1].status.as_str(),
+        "Failed - Simulation crashed"
+    );
+    let written = tat_sumo::eval::Results::read(&dir.path().join("out/results.json")).unwrap();
+    assert_eq!(written.records.len(), 2);
+    assert!(dir.path().join("out/summary.md").is_file());
+}
