@@ -1,6 +1,9 @@
 //! Agents: what drives the ego. Every agent — the privileged expert, neural agents —
 //! sits behind one [`Agent`] trait, so the runner needs no change for a new one.
 //!
+//! - [`expert`]: the privileged rule-based expert (route following, curve and
+//!   junction speeds, gaps, pedestrians, lights, stop signs, yielding); its
+//!   waypoints are the training targets.
 //! - [`route_planner`]: the sparse route plan with CARLA road options, and
 //!   Transfuser's `RoutePlanner` turning it into the target point.
 //!
@@ -8,6 +11,7 @@
 //! y left, metres, origin at the ego's centre); the world it may see is in the net's
 //! frame.
 
+pub mod expert;
 pub mod route_planner;
 
 use crate::control::Control;
