@@ -129,7 +129,7 @@ impl Default for ExpertConfig {
             cruise_speed_m_s: 8.0,
             max_lateral_accel_m_s2: 2.0,
             curvature_window_m: 3.0,
-            turn_speed_m_s: 5.5,
+            turn_speed_m_s: 5.0,
             comfort_decel_m_s2: 3.5,
             hard_decel_m_s2: 6.0,
             plan_accel_m_s2: 2.0,
@@ -670,7 +670,12 @@ impl ExpertAgent {
                     }
                     let here = (s_stop - s_ego).abs() <= cfg.stop_sign_zone_m
                         || (s_ego > s_stop && front < c.s_line + 0.5);
-                    if here && speed < cfg.stopped_speed_m_s {
+                    if speed >= cfg.stopped_speed_m_s {
+                        // The wait counts from a standstill, uninterrupted.
+                        if matches!(self.memory.stopped_since, Some((i, _)) if i == ci) {
+                            self.memory.stopped_since = None;
+                        }
+                    } else if here {
                         let since = match self.memory.stopped_since {
                             Some((i, t0)) if i == ci => t0,
                             _ => {
@@ -705,8 +710,7 @@ impl ExpertAgent {
                     };
                     let approaching = waited < cfg.yield_max_wait_s;
                     let oncoming_only = state == 'g';
-                    if can_stop_hard && yield_conflict(c, world, &cfg, oncoming_only, approaching)
-                    {
+                    if can_stop_hard && yield_conflict(c, world, &cfg, oncoming_only, approaching) {
                         if speed < cfg.stopped_speed_m_s
                             && !matches!(self.memory.yield_since, Some((i, _)) if i == ci)
                         {
@@ -882,7 +886,9 @@ impl Agent for ExpertAgent {
     fn run_step(&mut self, input: &AgentInput<'_>) -> Result<AgentOutput, AgentError> {
         let cfg = self.config;
         if self.route.is_none() {
-            return Err(self.error("no route: reset was not called, or the dense route has fewer than 2 points"));
+            return Err(self.error(
+                "no route: reset was not called, or the dense route has fewer than 2 points",
+            ));
         }
         let world = input.world;
         let pose = world.ego.pose;

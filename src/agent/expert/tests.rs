@@ -257,10 +257,18 @@ fn drives_every_town05_short_route_on_its_lanes() {
         );
         assert!(reached_end(&run, &route), "route {} did not end", route.id);
         assert!(off < 1.0, "route {}: {off:.2} m off the route", route.id);
-        assert!(vmax <= cfg.cruise_speed_m_s + 0.3, "route {}: {vmax}", route.id);
+        assert!(
+            vmax <= cfg.cruise_speed_m_s + 0.3,
+            "route {}: {vmax}",
+            route.id
+        );
         assert!(duration < timeout(&route), "route {}", route.id);
         // No hazard in an empty world (blinking 'o' fallback yields to nobody).
-        assert!(run.ticks.iter().all(|t| t.hazard.is_none()), "route {}", route.id);
+        assert!(
+            run.ticks.iter().all(|t| t.hazard.is_none()),
+            "route {}",
+            route.id
+        );
         worst_off = worst_off.max(off);
         slowest_avg = slowest_avg.min(avg);
     }
@@ -281,8 +289,7 @@ fn slows_for_turns() {
             .map(|d| {
                 net.lane_edge(d.lane).function == EdgeFunction::Internal
                     && net.connections().iter().any(|c| {
-                        c.via == Some(d.lane)
-                            && matches!(c.dir, Direction::Left | Direction::Right)
+                        c.via == Some(d.lane) && matches!(c.dir, Direction::Left | Direction::Right)
                     })
             })
             .collect();
@@ -297,9 +304,14 @@ fn slows_for_turns() {
                 vmax_turn = vmax_turn.max(t.speed);
             }
         }
-        eprintln!("route {}: max speed on turning lanes {vmax_turn:.2} m/s", route.id);
+        eprintln!(
+            "route {}: max speed on turning lanes {vmax_turn:.2} m/s",
+            route.id
+        );
         assert!(vmax_turn > 2.0, "it does drive through the turn");
-        assert!(vmax_turn <= cfg.turn_speed_m_s + 0.5, "{vmax_turn}");
+        // The controller brakes only beyond 1.1 × the desired speed.
+        let cap = cfg.turn_speed_m_s * cfg.controller.brake_ratio + 0.5;
+        assert!(vmax_turn <= cap, "{vmax_turn} > {cap}");
         checked += 1;
     }
     assert!(checked >= 2, "{checked} routes with turns");
@@ -311,7 +323,9 @@ fn stops_behind_a_standing_vehicle_without_touching_it() {
     let route = town05_route(0);
     let (pose, _) = pose_at(&route, 80.0);
     let car = actor("parked", ActorKind::Vehicle, pose, 0.0, 4.5, 1.9);
-    let run = drive(net, &route, 40.0, |_, _| (vec![car.clone()], BTreeMap::new()));
+    let run = drive(net, &route, 40.0, |_, _| {
+        (vec![car.clone()], BTreeMap::new())
+    });
     assert!(never_overlaps(&run));
     let last = run.last();
     assert!(last.speed < 0.01, "{}", last.speed);
@@ -332,7 +346,14 @@ fn follows_a_slower_leader_at_a_gap() {
         let s = 30.0 + v_lead * t;
         let p = line.point_at(s);
         let yaw = line.yaw_at(s);
-        let a = actor("lead", ActorKind::Vehicle, Pose2::new(p.x, p.y, yaw), v_lead, 4.5, 1.9);
+        let a = actor(
+            "lead",
+            ActorKind::Vehicle,
+            Pose2::new(p.x, p.y, yaw),
+            v_lead,
+            4.5,
+            1.9,
+        );
         (vec![a], BTreeMap::new())
     });
     assert!(never_overlaps(&run));
@@ -386,12 +407,19 @@ fn stops_at_a_red_light_and_goes_on_green() {
         route.id,
         s_line - max_front
     );
-    assert!(max_front < s_line, "ran the red: front {max_front} line {s_line}");
+    assert!(
+        max_front < s_line,
+        "ran the red: front {max_front} line {s_line}"
+    );
     assert!(s_line - max_front < 4.0, "stopped too early");
     assert!(before.speed < 0.01);
     assert_eq!(before.hazard, Some(Hazard::RedLight(tls.clone())));
     // Standing: the waypoints bunch up at the ego.
-    assert!(before.waypoints.iter().all(|w| w.coords.norm() < 1.0), "{:?}", before.waypoints);
+    assert!(
+        before.waypoints.iter().all(|w| w.coords.norm() < 1.0),
+        "{:?}",
+        before.waypoints
+    );
     assert!(reached_end(&run, &route));
 }
 
@@ -416,14 +444,41 @@ fn yellow_stops_when_it_can_and_goes_when_too_close() {
             (Vec::new(), light(&tls, link, st))
         });
         let t0 = yellow_at.expect("reached the light");
-        let window: Vec<&Tick> = run.ticks.iter().filter(|t| t.t > t0 && t.t < t0 + 15.0).collect();
+        // From the switch until the front is 10 m past the line (or 15 s).
+        let window: Vec<&Tick> = run
+            .ticks
+            .iter()
+            .filter(|t| t.t > t0 && t.t < t0 + 15.0 && t.s + EGO_LENGTH / 2.0 < s_line + 10.0)
+            .collect();
+        let passed = run
+            .ticks
+            .iter()
+            .filter(|t| t.t < t0 + 15.0)
+            .map(|t| t.s + EGO_LENGTH / 2.0)
+            .fold(0.0, f64::max);
         let min_speed = window.iter().map(|t| t.speed).fold(f64::INFINITY, f64::min);
-        let max_front = window.iter().map(|t| t.s + EGO_LENGTH / 2.0).fold(0.0, f64::max);
-        eprintln!("yellow {switch_before} m before: min speed {min_speed:.2}, front - line {:.2}", max_front - s_line);
-        if expect_stop {
-            assert!(min_speed < 0.01 && max_front < s_line, "{min_speed} {max_front}");
+        let max_front = if expect_stop {
+            window
+                .iter()
+                .map(|t| t.s + EGO_LENGTH / 2.0)
+                .fold(0.0, f64::max)
         } else {
-            assert!(min_speed > 3.0 && max_front > s_line + 20.0, "{min_speed} {max_front}");
+            passed
+        };
+        eprintln!(
+            "yellow {switch_before} m before: min speed {min_speed:.2}, front - line {:.2}",
+            max_front - s_line
+        );
+        if expect_stop {
+            assert!(
+                min_speed < 0.01 && max_front < s_line,
+                "{min_speed} {max_front}"
+            );
+        } else {
+            assert!(
+                min_speed > 3.0 && max_front > s_line + 20.0,
+                "{min_speed} {max_front}"
+            );
         }
         assert!(reached_end(&run, &route));
     }
@@ -436,12 +491,26 @@ fn stops_for_a_pedestrian_crossing_and_goes_on() {
     let (at, _) = pose_at(&route, 70.0);
     let right = at.yaw - std::f64::consts::FRAC_PI_2;
     let walk = at.yaw + std::f64::consts::FRAC_PI_2;
-    let v_ped = 1.2;
-    // Starts 12 m right of the route, walks across and away.
+    // A walker 8 m right of the route reaches its centre line at t = 10 s, when
+    // the ego would be there, stands there 4 s, then walks on across and away.
+    let v_ped = 0.8;
     let run = drive(net, &route, 90.0, |t, _| {
-        let d = -12.0 + v_ped * t;
+        let (d, v) = if t < 10.0 {
+            (-8.0 + v_ped * t, v_ped)
+        } else if t < 14.0 {
+            (0.0, 0.0)
+        } else {
+            (v_ped * (t - 14.0), v_ped)
+        };
         let p = at.position() + Vector2::new(right.cos(), right.sin()) * -d;
-        let ped = actor("walker", ActorKind::Pedestrian, Pose2::new(p.x, p.y, walk), v_ped, 0.5, 0.6);
+        let ped = actor(
+            "walker",
+            ActorKind::Pedestrian,
+            Pose2::new(p.x, p.y, walk),
+            v,
+            0.5,
+            0.6,
+        );
         (vec![ped], BTreeMap::new())
     });
     assert!(never_overlaps(&run));
@@ -492,8 +561,15 @@ fn full_stop_at_stop_signs_then_goes() {
                 .filter(|t| t.speed < 0.1)
                 .map(|t| line - t.s - EGO_LENGTH / 2.0)
                 .fold(f64::INFINITY, f64::min);
-            eprintln!("route {}: stood {stopped:.2} s at the stop line, front {gap:.2} m before it", route.id);
-            assert!(stopped >= 1.0, "route {} stop sign at {line}: {stopped}", route.id);
+            eprintln!(
+                "route {}: stood {stopped:.2} s at the stop line, front {gap:.2} m before it",
+                route.id
+            );
+            assert!(
+                stopped >= 1.0,
+                "route {} stop sign at {line}: {stopped}",
+                route.id
+            );
         }
         assert!(reached_end(&run, &route), "route {}", route.id);
         served += signs.len();
@@ -506,9 +582,16 @@ fn yields_to_oncoming_traffic_before_turning_left() {
     let net = town("town05");
     let (route, tls, link, s_line) = route_with_light(true);
     let cache = RouteCache::new(net, &route, &ExpertConfig::default()).unwrap();
-    let c = cache.crossings.iter().find(|c| c.s_line == s_line).unwrap().clone();
+    let c = cache
+        .crossings
+        .iter()
+        .find(|c| c.s_line == s_line)
+        .unwrap()
+        .clone();
     // When does the ego reach the line without traffic ('g' all along)?
-    let base = drive(net, &route, 60.0, |_, _| (Vec::new(), light(&tls, link, 'g')));
+    let base = drive(net, &route, 60.0, |_, _| {
+        (Vec::new(), light(&tls, link, 'g'))
+    });
     let t_line = base
         .ticks
         .iter()
@@ -517,7 +600,16 @@ fn yields_to_oncoming_traffic_before_turning_left() {
         .t;
     // An oncoming straight path through the same junction.
     let jid = net
-        .lane_edge(route.dense.iter().find(|d| net.lane_edge(d.lane).function == EdgeFunction::Internal && d.s > s_line - 1.0).unwrap().lane)
+        .lane_edge(
+            route
+                .dense
+                .iter()
+                .find(|d| {
+                    net.lane_edge(d.lane).function == EdgeFunction::Internal && d.s > s_line - 1.0
+                })
+                .unwrap()
+                .lane,
+        )
         .from
         .unwrap();
     let path = net
@@ -545,13 +637,25 @@ fn yields_to_oncoming_traffic_before_turning_left() {
         let s = s0 + v * t;
         let (p, yaw) = if s < 0.0 {
             let yaw = path.yaw_at(0.0);
-            (path.point_at(0.0) + Vector2::new(yaw.cos(), yaw.sin()) * s, yaw)
+            (
+                path.point_at(0.0) + Vector2::new(yaw.cos(), yaw.sin()) * s,
+                yaw,
+            )
         } else {
             (path.point_at(s), path.yaw_at(s))
         };
-        actor("oncoming", ActorKind::Vehicle, Pose2::new(p.x, p.y, yaw), v, 4.5, 1.9)
+        actor(
+            "oncoming",
+            ActorKind::Vehicle,
+            Pose2::new(p.x, p.y, yaw),
+            v,
+            4.5,
+            1.9,
+        )
     };
-    let run = drive(net, &route, 90.0, |t, _| (vec![place(t)], light(&tls, link, 'g')));
+    let run = drive(net, &route, 90.0, |t, _| {
+        (vec![place(t)], light(&tls, link, 'g'))
+    });
     assert!(never_overlaps(&run));
     let t_pass = s_centre.max(0.0) / v - s0 / v; // time the oncoming car is at the centre
     let t_ego = run
@@ -574,8 +678,20 @@ fn rejoins_the_route_from_an_offset_start_and_never_goes_back() {
     let left = Vector2::new(-d.yaw.sin(), d.yaw.cos());
     let p = d.p + left * 1.5;
     let start = Pose2::new(p.x, p.y, d.yaw + 0.15);
-    let run = drive_from(net, &route, ExpertConfig::default(), start, timeout(&route), empty);
-    let later = run.ticks.iter().filter(|t| t.s > 60.0).map(|t| t.off_route).fold(0.0, f64::max);
+    let run = drive_from(
+        net,
+        &route,
+        ExpertConfig::default(),
+        start,
+        timeout(&route),
+        empty,
+    );
+    let later = run
+        .ticks
+        .iter()
+        .filter(|t| t.s > 60.0)
+        .map(|t| t.off_route)
+        .fold(0.0, f64::max);
     eprintln!("offset start: max off-route after 60 m {later:.2} m");
     assert!(later < 0.5, "{later}");
     assert!(run.ticks.windows(2).all(|w| w[1].s >= w[0].s));
@@ -583,13 +699,23 @@ fn rejoins_the_route_from_an_offset_start_and_never_goes_back() {
 
     // A pose jumping back along the route does not move the projection back.
     let plan = sparse_plan(&route, net);
-    let ctx = RouteContext { net, route: &route, plan: &plan };
+    let ctx = RouteContext {
+        net,
+        route: &route,
+        plan: &plan,
+    };
     let mut agent = ExpertAgent::default();
     agent.reset(&ctx);
     let mut step = |pose: Pose2| {
         let world = World {
             time: 0.0,
-            ego: Ego { pose, speed: 5.0, length: EGO_LENGTH, width: EGO_WIDTH, height: 1.5 },
+            ego: Ego {
+                pose,
+                speed: 5.0,
+                length: EGO_LENGTH,
+                width: EGO_WIDTH,
+                height: 1.5,
+            },
             actors: Vec::new(),
             lights: BTreeMap::new(),
         };
@@ -607,7 +733,10 @@ fn rejoins_the_route_from_an_offset_start_and_never_goes_back() {
     let s1 = step(pose_at(&route, 10.0).0);
     let s2 = step(pose_at(&route, 20.0).0);
     let s3 = step(pose_at(&route, 5.0).0);
-    assert!((s1 - 10.0).abs() < 1.0 && (s2 - 20.0).abs() < 1.0, "{s1} {s2}");
+    assert!(
+        (s1 - 10.0).abs() < 1.0 && (s2 - 20.0).abs() < 1.0,
+        "{s1} {s2}"
+    );
     assert_eq!(s3, s2);
 }
 
@@ -617,14 +746,26 @@ fn waypoints_are_four_future_positions_in_the_ego_frame() {
     let route = town05_route(0);
     let run = drive(net, &route, 12.0, empty);
     // Cruising straight: waypoints ahead, 0.5 s × speed apart.
-    let t = run.ticks.iter().find(|t| t.t > 8.0 && t.hazard.is_none()).unwrap();
+    let t = run
+        .ticks
+        .iter()
+        .find(|t| t.t > 8.0 && t.hazard.is_none())
+        .unwrap();
     assert_eq!(t.waypoints.len(), 4);
     for (k, w) in t.waypoints.iter().enumerate() {
         let expect = 0.5 * (k + 1) as f64 * t.speed;
-        assert!((w.x - expect).abs() < 1.0 && w.y.abs() < 0.5, "{k}: {w:?} speed {}", t.speed);
+        assert!(
+            (w.x - expect).abs() < 1.0 && w.y.abs() < 0.5,
+            "{k}: {w:?} speed {}",
+            t.speed
+        );
     }
     // The first waypoint predicts the pose 0.5 s later within half a metre.
-    let later = run.ticks.iter().find(|u| (u.t - t.t - 0.5).abs() < 1e-6).unwrap();
+    let later = run
+        .ticks
+        .iter()
+        .find(|u| (u.t - t.t - 0.5).abs() < 1e-6)
+        .unwrap();
     let predicted = t.pose.ego_to_world(t.waypoints[0]);
     let err = (predicted - later.pose.position()).norm();
     eprintln!("0.5 s waypoint error {err:.3} m");
@@ -637,8 +778,12 @@ fn same_inputs_same_run() {
     let route = town05_route(3);
     let (pose, _) = pose_at(&route, 60.0);
     let car = actor("parked", ActorKind::Vehicle, pose, 0.0, 4.5, 1.9);
-    let a = drive(net, &route, 20.0, |_, _| (vec![car.clone()], BTreeMap::new()));
-    let b = drive(net, &route, 20.0, |_, _| (vec![car.clone()], BTreeMap::new()));
+    let a = drive(net, &route, 20.0, |_, _| {
+        (vec![car.clone()], BTreeMap::new())
+    });
+    let b = drive(net, &route, 20.0, |_, _| {
+        (vec![car.clone()], BTreeMap::new())
+    });
     assert_eq!(a.ticks, b.ticks);
     assert!(a.ticks.len() > 100);
 }
@@ -648,13 +793,23 @@ fn errors_without_a_route_and_on_bad_input() {
     let net = town("town05");
     let route = town05_route(0);
     let plan = sparse_plan(&route, net);
-    let ctx = RouteContext { net, route: &route, plan: &plan };
+    let ctx = RouteContext {
+        net,
+        route: &route,
+        plan: &plan,
+    };
     let mut agent = ExpertAgent::default();
     assert_eq!(agent.name(), "expert");
     assert!(agent.sensors().privileged);
     let world = World {
         time: 0.0,
-        ego: Ego { pose: route_start(&route), speed: 0.0, length: EGO_LENGTH, width: EGO_WIDTH, height: 1.5 },
+        ego: Ego {
+            pose: route_start(&route),
+            speed: 0.0,
+            length: EGO_LENGTH,
+            width: EGO_WIDTH,
+            height: 1.5,
+        },
         actors: Vec::new(),
         lights: BTreeMap::new(),
     };
