@@ -636,14 +636,14 @@ impl ExpertAgent {
                 Rule::Sign(_) => String::new(),
             };
             match state {
-                'r' | 'u' => {
-                    if can_stop_hard && !self.memory.committed[ci] {
-                        out.push(Obstacle {
-                            s_stop,
-                            v: 0.0,
-                            hazard: Hazard::RedLight(tls_id),
-                        });
-                    }
+                // Red (or red-yellow), unless too close to stop even hard or
+                // committed on yellow: then going on is the lesser evil.
+                'r' | 'u' if can_stop_hard && !self.memory.committed[ci] => {
+                    out.push(Obstacle {
+                        s_stop,
+                        v: 0.0,
+                        hazard: Hazard::RedLight(tls_id),
+                    });
                 }
                 'y' | 'Y' => {
                     if self.memory.committed[ci] {
