@@ -827,3 +827,41 @@ fn errors_without_a_route_and_on_bad_input() {
     assert!(agent.run_step(&input(0.0)).is_ok());
     assert!(!agent.stop_lines().is_empty() || route.steps.len() < 3);
 }
+
+#[test]
+fn lets_a_crossing_vehicle_pass() {
+    let net = town("town05");
+    let route = town05_route(0);
+    let (at, _) = pose_at(&route, 70.0);
+    let right = at.yaw - std::f64::consts::FRAC_PI_2;
+    let walk = at.yaw + std::f64::consts::FRAC_PI_2;
+    // A car from the right at 6 m/s reaching the route's centre line at t = 9.5 s,
+    // about when the ego would get there.
+    let v = 6.0;
+    let run = drive(net, &route, 90.0, |t, _| {
+        let d = v * (t - 9.5);
+        let p = at.position() + Vector2::new(right.cos(), right.sin()) * -d;
+        let car = actor(
+            "crossing",
+            ActorKind::Vehicle,
+            Pose2::new(p.x, p.y, walk),
+            v,
+            4.5,
+            1.9,
+        );
+        (vec![car], BTreeMap::new())
+    });
+    assert!(never_overlaps(&run));
+    let min_dist = run
+        .ticks
+        .iter()
+        .map(|t| (t.pose.position() - t.actors[0].pose.position()).norm())
+        .fold(f64::INFINITY, f64::min);
+    eprintln!("closest approach to the crossing car (centres) {min_dist:.2} m");
+    assert!(run
+        .ticks
+        .iter()
+        .any(|t| t.hazard == Some(Hazard::Vehicle("crossing".into()))));
+    assert!(min_dist > 4.0, "{min_dist}");
+    assert!(reached_end(&run, &route));
+}
