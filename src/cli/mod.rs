@@ -2,6 +2,7 @@
 //! config before any work starts. Nothing else lives here.
 
 pub mod bench;
+pub mod drive;
 pub mod net;
 pub mod routes;
 
@@ -18,6 +19,12 @@ pub struct Cli {
 
 #[derive(Debug, Subcommand)]
 pub enum Command {
+    /// Drive one route and score it (default: the first of `routes/<net>_short.xml`).
+    Run(drive::RunArgs),
+    /// Drive a route set with N SUMO instances in parallel; resumable, shardable.
+    Eval(drive::EvalArgs),
+    /// Join shard outputs into one results.json.
+    Merge(drive::MergeArgs),
     /// Questions about a road network (`net info`).
     Net(net::NetArgs),
     /// Route files: generate (`routes gen`) and check (`routes check`).
@@ -29,6 +36,9 @@ pub enum Command {
 /// Run one parsed command line.
 pub fn run(cli: Cli) -> anyhow::Result<ExitCode> {
     match cli.command {
+        Command::Run(args) => drive::run(args),
+        Command::Eval(args) => drive::eval(args),
+        Command::Merge(args) => drive::merge_dirs(args),
         Command::Net(args) => net::run(args),
         Command::Routes(args) => routes::run(args),
         Command::Bench(args) => bench::run(args),
