@@ -13,6 +13,13 @@ pub mod plan;
 
 pub use plan::{plan_route, DensePoint, PlanError, PlanOptions, PlannedRoute, SnappedKeypoint};
 
+pub mod events;
+
+pub use events::{
+    parse_scenarios, place, place_events, read_scenarios, scenarios_xml, EventKind, EventParams,
+    EventRunner, EventState, PlaceError, Placement, ScenarioError, ScenarioMap, ScenarioSpec,
+};
+
 pub mod gen;
 
 pub use gen::{generate_routes, GenConfig, GenError};
