@@ -135,17 +135,21 @@ impl Side {
 /// rest keep their defaults ([`EventParams::defaults`]).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct EventParams {
-    /// Pedestrian: how far past the trigger (along the route) the walker steps out;
-    /// hard braker: how far past the trigger it is inserted. Metres.
+    /// Pedestrian: how far past the trigger (along the route) the walker crosses the
+    /// ego's lane (35); hard braker: how far past the trigger it is inserted (22).
+    /// Metres.
     pub ahead_m: f64,
     /// The actor's speed, m/s (walker 1.4; runner 12; oncoming 10; braker: 0 = the
     /// ego's speed at the trigger).
     pub speed: f64,
     /// How many seconds before the ego the actor reaches the conflict point
-    /// (pedestrian: the ego's lane centre; runner and first oncoming vehicle: the
-    /// junction's entry).
+    /// (pedestrian: the ego's lane centre, 0.5, so it is in the ego's path when the
+    /// ego gets there; runner: its stop line vs the ego's, 1.0; first oncoming
+    /// vehicle: 0). The walker waits on the sidewalk when it is early; an actor that
+    /// cannot make it in time starts at once.
     pub lead_s: f64,
-    /// Pedestrian: the sidewalk it starts from; runner: the approach it comes from.
+    /// Pedestrian: the sidewalk it starts from; runner: the approach it comes from
+    /// (always the left where the ego turns right).
     pub side: Side,
     /// Hard braker: seconds after insertion before it brakes.
     pub brake_after_s: f64,
@@ -174,7 +178,11 @@ impl EventParams {
             headway_s: 2.0,
         };
         match kind {
-            EventKind::PedestrianCrossing => base,
+            EventKind::PedestrianCrossing => EventParams {
+                ahead_m: 35.0,
+                lead_s: 0.5,
+                ..base
+            },
             EventKind::RedLightRunner => EventParams {
                 speed: 12.0,
                 lead_s: 1.0,
@@ -324,9 +332,9 @@ pub fn parse_scenarios(text: &str, origin: &str) -> Result<ScenarioMap, Scenario
             .filter(|n| n.is_element() && n.has_tag_name("scenario"))
         {
             let at = pos(n);
-            let kind_name = n.attribute("kind").ok_or_else(|| {
-                invalid(at, "<scenario>: missing attribute \"kind\"".to_string())
-            })?;
+            let kind_name = n
+                .attribute("kind")
+                .ok_or_else(|| invalid(at, "<scenario>: missing attribute \"kind\"".to_string()))?;
             let kind = EventKind::from_name(kind_name).ok_or_else(|| {
                 invalid(
                     at,
@@ -612,7 +620,11 @@ fn link_of(net: &Net, c: &Connection) -> Option<(String, u32)> {
 }
 
 /// Work out where `spec`'s actors go on `route`.
-pub fn place(net: &Net, route: &PlannedRoute, spec: &ScenarioSpec) -> Result<Placement, PlaceError> {
+pub fn place(
+    net: &Net,
+    route: &PlannedRoute,
+    spec: &ScenarioSpec,
+) -> Result<Placement, PlaceError> {
     let err = |why: String| PlaceError {
         route: route.id.clone(),
         kind: spec.kind,
@@ -749,9 +761,15 @@ pub fn place(net: &Net, route: &PlannedRoute, spec: &ScenarioSpec) -> Result<Pla
                 }
                 let ego_edge = net.lane(e.conn.from_lane).edge;
                 let ego_h = lane_heading_end(net, e.conn.from_lane);
-                // A vehicle coming from the ego's right heads 90° left of the ego.
+                // A vehicle coming from the ego's right heads 90° left of the ego. One
+                // from the right going straight does not cross a right-turning ego's
+                // path: that one comes from the left.
+                let side = match e.conn.dir {
+                    Direction::Right | Direction::PartRight => Side::Left,
+                    _ => p.side,
+                };
                 let want = if runner {
-                    match p.side {
+                    match side {
                         Side::Right => std::f64::consts::FRAC_PI_2,
                         Side::Left => -std::f64::consts::FRAC_PI_2,
                     }
@@ -766,7 +784,7 @@ pub fn place(net: &Net, route: &PlannedRoute, spec: &ScenarioSpec) -> Result<Pla
                 let Some((_, mut lanes)) = best else {
                     why.push(format!(
                         "{jid}: no {} approach going straight",
-                        if runner { p.side.name() } else { "opposing" }
+                        if runner { side.name() } else { "opposing" }
                     ));
                     continue;
                 };
@@ -797,7 +815,10 @@ pub fn place(net: &Net, route: &PlannedRoute, spec: &ScenarioSpec) -> Result<Pla
             Err(err(if why.is_empty() {
                 format!("no junction within {JUNCTION_SEARCH_M} m past the trigger")
             } else {
-                format!("no fitting junction within {JUNCTION_SEARCH_M} m: {}", why.join("; "))
+                format!(
+                    "no fitting junction within {JUNCTION_SEARCH_M} m: {}",
+                    why.join("; ")
+                )
             }))
         }
     }
@@ -813,7 +834,8 @@ pub const JUNCTION_APPROACH_M: f64 = 40.0;
 /// fits), never two whose stretches overlap, kinds taken in turn. Each spec carries
 /// its kind's default parameters, and the side of a runner or a walker is drawn.
 ///
-/// Where each kind fits: a pedestrian mid-block (≥ 12 m from the lane's ends) on a
+/// Where each kind fits (pedestrians and leaders from 20 m on, so the ego is under
+/// way): a pedestrian mid-block (≥ 12 m from the lane's ends) on a
 /// straight (< 10° over ±15 m) normal edge with a sidewalk beside the ego's lane; a
 /// red-light runner [`JUNCTION_APPROACH_M`] before a traffic-lit junction the route
 /// crosses with a crossing approach on the drawn side; a hard-braking leader on a
@@ -845,8 +867,8 @@ pub fn place_events(net: &Net, route: &PlannedRoute, seed: u64, density: f64) ->
             Side::Left
         }
     };
-    // Pedestrians and leaders: every 5 m.
-    let mut s = 0.0;
+    // Pedestrians and leaders: every 5 m, from 20 m on (the ego is under way).
+    let mut s = 20.0;
     while s < len {
         let mut sp = ScenarioSpec::new(EventKind::PedestrianCrossing, s);
         sp.params.side = side(&mut rng);
@@ -994,7 +1016,8 @@ impl Command {
                 pos,
                 speed,
             } => {
-                let (lane, pos, speed) = (lane.to_string(), format!("{pos:.2}"), format!("{speed:.2}"));
+                let (lane, pos, speed) =
+                    (lane.to_string(), format!("{pos:.2}"), format!("{speed:.2}"));
                 batch.push(vehicle::add(
                     id,
                     AddVehicle {
@@ -1023,7 +1046,11 @@ impl Command {
                     crate::traci::constants::DEPARTFLAG_NOW,
                     "DEFAULT_PEDTYPE",
                 ));
-                batch.push(person::append_walking_stage(id, std::slice::from_ref(edge), *arrival))
+                batch.push(person::append_walking_stage(
+                    id,
+                    std::slice::from_ref(edge),
+                    *arrival,
+                ))
             }
             Command::MovePerson { id, x, y, angle } => {
                 batch.push(person::move_to_xy(id, *x, *y, *angle, KeepRoute::EXACT))
@@ -1279,17 +1306,17 @@ impl Event {
                 self.end_at = time + ego_eta + APPROACH_TAIL_S;
             }
             Placement::Leader {
-                lane_index, pos, ..
+                lane_index,
+                pos,
+                edges,
+                ..
             } => {
                 let v = if p.speed > 0.0 { p.speed } else { ego_v };
                 self.v0 = v;
                 self.go_at = time + p.brake_after_s;
                 out.push(Command::AddRoute {
                     id: format!("{}_route", self.actors[0]),
-                    edges: match &self.placement {
-                        Placement::Leader { edges, .. } => edges.clone(),
-                        _ => unreachable!(),
-                    },
+                    edges: edges.clone(),
                 });
                 self.inserts = vec![Insert {
                     at: time,
