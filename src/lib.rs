@@ -15,6 +15,7 @@
 //! - [`world`]: one tick's snapshot (ego, actors as boxes, light states).
 //! - [`control`]: Transfuser's PID waypoint controller; the kinematic bicycle model.
 //! - [`agent`]: the agent side: the route planner giving target points and commands.
+//! - [`plot`]: a PNG per route: the map, the route, the driven path, the infractions.
 //! - [`bench`]: measured speed beside the alternatives (`tat-sumo bench`).
 //! - [`cli`]: clap commands turning arguments into validated configs.
 //!
@@ -29,6 +30,7 @@ pub mod cli;
 pub mod control;
 pub mod geom;
 pub mod net;
+pub mod plot;
 pub mod provision;
 pub mod scenario;
 pub mod traci;

@@ -565,3 +565,122 @@ fn same_seed_same_actor_positions() {
     assert!(seen > 100, "actors seen in {seen} ticks");
     assert_eq!(a, b);
 }
+
+// --- the route picture ------------------------------------------------------------------
+
+mod picture {
+    use super::*;
+    use std::io::Read as _;
+    use tat_sumo::plot::*;
+
+    /// Decode what [`encode_png`] writes (one IDAT, 8-bit RGB, Sub filter).
+    fn decode(png: &[u8]) -> (u32, u32, Vec<u8>) {
+        assert_eq!(&png[..8], b"\x89PNG\r\n\x1a\n");
+        let (mut i, mut w, mut h, mut idat) = (8, 0, 0, Vec::new());
+        while i < png.len() {
+            let n = u32::from_be_bytes(png[i..i + 4].try_into().unwrap()) as usize;
+            let kind = &png[i + 4..i + 8];
+            let data = &png[i + 8..i + 8 + n];
+            if kind == b"IHDR" {
+                w = u32::from_be_bytes(data[0..4].try_into().unwrap());
+                h = u32::from_be_bytes(data[4..8].try_into().unwrap());
+                assert_eq!(&data[8..], &[8, 2, 0, 0, 0]);
+            } else if kind == b"IDAT" {
+                idat.extend_from_slice(data);
+            }
+            i += 12 + n;
+        }
+        let mut raw = Vec::new();
+        flate2::read::ZlibDecoder::new(&idat[..])
+            .read_to_end(&mut raw)
+            .unwrap();
+        let stride = w as usize * 3;
+        let mut rgb = Vec::new();
+        for row in raw.chunks(stride + 1) {
+            assert_eq!(row[0], 1, "Sub filter");
+            let start = rgb.len();
+            for (k, &b) in row[1..].iter().enumerate() {
+                let left = if k >= 3 { rgb[start + k - 3] } else { 0 };
+                rgb.push(b.wrapping_add(left));
+            }
+        }
+        (w, h, rgb)
+    }
+
+    #[test]
+    fn route_picture_shows_route_driven_path_and_infractions_deterministically() {
+        let net = town05();
+        let r = short_route(&net, "4");
+        let n = r.dense.len();
+        // Driven: the first two thirds of the route, 2.5 m to its left.
+        let driven: Vec<Point2> = r.dense[..2 * n / 3]
+            .iter()
+            .map(|d| d.p + tat_sumo::geom::Vector2::new(-d.yaw.sin(), d.yaw.cos()) * 2.5)
+            .collect();
+        let crash = driven[n / 3];
+        let beside = r.dense[n / 2].p + tat_sumo::geom::Vector2::new(12.0, 12.0);
+        let infractions = [(crash, "collisions_vehicle"), (beside, "red_light")];
+        let opts = PlotOptions {
+            title: Some("town05 route 4".into()),
+            ..PlotOptions::default()
+        };
+        let img = render_route(&net, &r, &driven, &infractions, &opts);
+        assert_eq!(img, render_route(&net, &r, &driven, &infractions, &opts));
+        // About 1000 px on the map's long side, the key beside it.
+        assert!(img.width >= 1000 && img.width <= 1400, "{}", img.width);
+        assert!(img.height >= 420 && img.height <= 1001, "{}", img.height);
+        // The route where no driven path covers it: the last third.
+        let (x, y) = img.to_px(r.dense[n - 40].p);
+        assert_eq!(img.pixel(x as u32, y as u32), ROUTE);
+        // The driven path: green before the first infraction, red after it.
+        let (x, y) = img.to_px(driven[n / 6]);
+        assert_eq!(img.pixel(x as u32, y as u32), DRIVEN);
+        let (x, y) = img.to_px(driven[n / 2 + 10]);
+        assert_eq!(img.pixel(x as u32, y as u32), DRIVEN_AFTER_INFRACTION);
+        // Infraction markers where they happened, in their colours.
+        let (x, y) = img.to_px(crash);
+        assert_eq!(
+            img.pixel(x as u32, y as u32),
+            infraction_style("collisions_vehicle").color
+        );
+        let (x, y) = img.to_px(beside);
+        assert_eq!(img.pixel(x as u32, y as u32), [210, 0, 130]);
+        // Road away from the route is grey, sidewalks lighter.
+        let lane = net.lane_by_id("C0C1_1").unwrap();
+        let (x, y) = img.to_px(net.lane(lane).point_at(10.0));
+        assert_eq!(img.pixel(x as u32, y as u32), ROAD);
+        let walk = net.lane_by_id("C0C1_0").unwrap();
+        let (x, y) = img.to_px(net.lane(walk).point_at(30.0));
+        assert_eq!(img.pixel(x as u32, y as u32), SIDEWALK);
+        // The file: valid PNG of these pixels, same bytes each time.
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("sub/route_4.png");
+        render_route_png(&net, &r, &driven, &infractions, &path, &opts).unwrap();
+        let bytes = std::fs::read(&path).unwrap();
+        assert_eq!(bytes, img.to_png());
+        let (w, h, rgb) = decode(&bytes);
+        assert_eq!((w, h), (img.width, img.height));
+        assert!(rgb == img.rgb, "decoded pixels differ");
+        if let Ok(out) = std::env::var("TAT_SUMO_PLOT_OUT") {
+            std::fs::write(out, &bytes).unwrap();
+        }
+    }
+
+    #[test]
+    fn infraction_kinds_map_to_the_key() {
+        for (k, label) in [
+            ("collisions_vehicle", "collision vehicle"),
+            ("collision_pedestrian", "collision pedestrian"),
+            ("collisions_layout", "collision layout"),
+            ("red_light", "red light"),
+            ("stop_infraction", "stop sign"),
+            ("outside_route_lanes", "off route"),
+            ("route_dev", "route deviation"),
+            ("vehicle_blocked", "blocked"),
+            ("route_timeout", "timeout"),
+            ("something_else", "other"),
+        ] {
+            assert_eq!(infraction_style(k).label, label, "{k}");
+        }
+    }
+}
