@@ -17,6 +17,7 @@
 //! - [`agent`]: the `Agent` trait, the route planner giving target points and commands.
 //! - [`sim`]: one episode, tick by tick: SUMO, world snapshot, agent, vehicle model.
 //! - [`eval`]: leaderboard 1.0 criteria, penalties, scores, results.json and summary.md.
+//! - [`plot`]: a PNG per route: the map, the route, the driven path, the infractions.
 //! - [`bench`]: measured speed beside the alternatives (`tat-sumo bench`).
 //! - [`cli`]: clap commands turning arguments into validated configs.
 //!
@@ -32,6 +33,7 @@ pub mod control;
 pub mod eval;
 pub mod geom;
 pub mod net;
+pub mod plot;
 pub mod provision;
 pub mod scenario;
 pub mod sim;

@@ -312,6 +312,26 @@ async fn drive(
         let world = world_from_subscriptions(time, EGO_ID, ego, c.subscriptions());
         driven.push(state.pose.position());
         let outcome = criteria.tick(&world);
+        for inf in &outcome.infractions {
+            // Who was where, for people reading logs (TAT_SUMO_LOG=debug).
+            let near: Vec<String> = world
+                .actors
+                .iter()
+                .filter(|a| (a.pose.position() - world.ego.pose.position()).norm() < 8.0)
+                .map(|a| {
+                    let rel = world.ego.pose.world_to_ego(a.pose.position());
+                    format!(
+                        "{} at ({:.1}, {:.1}) ego frame, {:.1} m/s, heading {:.0} deg rel",
+                        a.id,
+                        rel.x,
+                        rel.y,
+                        a.speed,
+                        crate::units::Radians(a.pose.yaw - world.ego.pose.yaw).wrapped().degrees()
+                    )
+                })
+                .collect();
+            tracing::debug!(time, ego_speed = world.ego.speed, kind = inf.kind.key(), message = %inf.message, near = ?near, "infraction");
+        }
         if outcome.terminate.is_some() {
             return None;
         }
