@@ -126,10 +126,10 @@ pub struct ExpertConfig {
 impl Default for ExpertConfig {
     fn default() -> Self {
         Self {
-            cruise_speed_m_s: 8.0,
+            cruise_speed_m_s: 6.0,
             max_lateral_accel_m_s2: 2.0,
             curvature_window_m: 3.0,
-            turn_speed_m_s: 5.0,
+            turn_speed_m_s: 4.0,
             comfort_decel_m_s2: 3.5,
             hard_decel_m_s2: 6.0,
             plan_accel_m_s2: 2.0,

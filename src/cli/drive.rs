@@ -155,6 +155,24 @@ fn read_routes(path: &Path, net: &Net, carla: bool) -> anyhow::Result<RouteFile>
     Ok(RouteFile::read(path, coords)?)
 }
 
+/// After each route: its line on the terminal and its picture in `out`.
+fn report_route(out: &Path, rec: &crate::eval::RouteRecord, ep: &crate::sim::EpisodeOutcome, plan: &crate::scenario::PlannedRoute, net: &Net) {
+    print_record(rec);
+    let marks: Vec<(crate::geom::Point2, &str)> = ep
+        .infractions
+        .iter()
+        .map(|i| (crate::geom::Point2::new(i.location[0], i.location[1]), i.kind.key()))
+        .collect();
+    let opts = crate::plot::PlotOptions {
+        title: Some(format!("{} DS {:.1} RC {:.1}", rec.route_id, rec.scores.score_composed.0, rec.scores.score_route.0)),
+        ..Default::default()
+    };
+    let path = out.join(format!("route_{}.png", plan.id));
+    if let Err(e) = crate::plot::render_route_png(net, plan, &ep.driven, &marks, &path, &opts) {
+        tracing::warn!(error = %e, "could not write {}", path.display());
+    }
+}
+
 fn print_record(r: &crate::eval::RouteRecord) {
     println!(
         "route {}: {}  DS {:.2}  RC {:.2}  IS {:.3}  ({:.1} s game time, {:.1} s wall)",
@@ -195,7 +213,7 @@ pub fn run(args: RunArgs) -> anyhow::Result<ExitCode> {
     eprintln!("driving route {} of {} with the {} agent ...", cfg.only[0], routes_path.display(), args.drive.agent);
     let agent = args.drive.agent.clone();
     let make = move || make_agent(&agent).expect("checked above");
-    let results = run_batch(&cfg, &make, &|rec, _out, _plan, _net| print_record(rec))?;
+    let results = run_batch(&cfg, &make, &|rec, ep, plan, net| report_route(&out, rec, ep, plan, net))?;
     println!("results: {}", out.join("results.json").display());
     Ok(if results.records.is_empty() { ExitCode::from(1) } else { ExitCode::SUCCESS })
 }
@@ -211,7 +229,8 @@ pub fn eval(args: EvalArgs) -> anyhow::Result<ExitCode> {
     cfg.shard = args.shard.as_deref().map(Shard::parse).transpose().map_err(anyhow::Error::msg)?;
     let agent = args.drive.agent.clone();
     let make = move || make_agent(&agent).expect("checked above");
-    let results = run_batch(&cfg, &make, &|rec, _out, _plan, _net| print_record(rec))?;
+    let out = args.out.clone();
+    let results = run_batch(&cfg, &make, &|rec, ep, plan, net| report_route(&out, rec, ep, plan, net))?;
     if let Some(g) = &results.global_record {
         println!(
             "{} routes: DS {:.2}  RC {:.2}  IS {:.3}",

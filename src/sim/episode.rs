@@ -24,13 +24,18 @@ pub const EGO_ID: &str = "ego";
 /// moveToXY match threshold for the ego, metres: SUMO searches lanes within this
 /// radius at every placement, so it is kept small (the ego is on or near a lane).
 pub const EGO_MATCH_THRESHOLD_M: f64 = 10.0;
+/// Background vehicles closer than this to the ego when it appears are removed, metres.
+pub const SPAWN_CLEARANCE_M: f64 = 25.0;
+/// `vehicle.remove` reason: vaporized.
+const REMOVE_VAPORIZED: i8 = 3;
 /// Radius of the ego's context subscriptions, metres: the actors the world holds.
 pub const CONTEXT_RANGE_M: f64 = 80.0;
 
 /// The ego vehicle's body.
 #[derive(Clone, Debug)]
 pub struct EgoSpec {
-    /// Length, width, height, metres (a mid-size car, like CARLA's Lincoln MKZ).
+    /// Length, width (body, without mirrors), height, metres: a mid-size saloon like
+    /// CARLA's Lincoln MKZ.
     pub length: f64,
     pub width: f64,
     pub height: f64,
@@ -118,7 +123,9 @@ pub async fn run_episode(
     std::fs::write(
         &ego_file,
         format!(
-            "<routes>\n  <vType id=\"tat_ego\" vClass=\"passenger\" length=\"{}\" width=\"{}\" height=\"{}\" color=\"1,0,0\"/>\n</routes>\n",
+            // decel/emergencyDecel: SUMO's followers keep gaps for how hard a leader
+            // may brake, and the ego brakes as hard as its vehicle model allows.
+            "<routes>\n  <vType id=\"tat_ego\" vClass=\"passenger\" length=\"{}\" width=\"{}\" height=\"{}\" decel=\"8\" emergencyDecel=\"9\" color=\"1,0,0\"/>\n</routes>\n",
             cfg.ego.length, cfg.ego.width, cfg.ego.height
         ),
     )
@@ -147,7 +154,9 @@ pub async fn run_episode(
     }
     sumo_cfg.routes.extend(cfg.extra_routes.iter().cloned());
     sumo_cfg.additional.extend(cfg.additional.iter().cloned());
-    // tat-sumo decides collisions itself; SUMO must not teleport or remove anyone.
+    // tat-sumo decides collisions itself; SUMO must not teleport or remove anyone for
+    // a collision. Jams of SUMO's own traffic dissolve after 90 s (SUMO's default is
+    // 300 s, longer than the 180 s after which an ego stuck behind one is "blocked").
     sumo_cfg.extra_args = [
         "--collision.action",
         "warn",
@@ -155,6 +164,13 @@ pub async fn run_episode(
         "true",
         "--no-warnings",
         "true",
+        "--time-to-teleport",
+        "90",
+        // The sublane model: SUMO's drivers see the ego's real lateral position (it is
+        // rarely on a lane's centre line) instead of a whole lane, and change lanes
+        // gradually, as CARLA's SUMO co-simulation runs it (it uses 0.25 m).
+        "--lateral-resolution",
+        "0.8",
     ]
     .iter()
     .map(|s| s.to_string())
@@ -297,6 +313,36 @@ async fn drive(
     };
     if let Err(e) = placed.await {
         return crashed(e, Some(&mut sumo));
+    }
+    // The ego appears in running traffic: clear the cars already too close to it (as
+    // the leaderboard spawns the ego on a free spot), so nobody starts inside it or
+    // rams it before it can move.
+    let too_close: Vec<String> = c
+        .subscriptions()
+        .context(Domain::VEHICLE, EGO_ID, Domain::VEHICLE)
+        .map(|ctx| {
+            ctx.objects
+                .iter()
+                .filter(|(id, v)| {
+                    id != EGO_ID
+                        && v.point2(crate::traci::constants::VAR_POSITION)
+                            .is_some_and(|p| (p - state.pose.position()).norm() < SPAWN_CLEARANCE_M)
+                })
+                .map(|(id, _)| id.clone())
+                .collect()
+        })
+        .unwrap_or_default();
+    if !too_close.is_empty() {
+        tracing::debug!(removed = ?too_close, "cleared the ego's spawn point");
+        let mut b = c.batch();
+        for id in &too_close {
+            b.push(vehicle::remove(id, REMOVE_VAPORIZED));
+        }
+        b.push(vehicle::move_to_xy(EGO_ID, place(&state)));
+        b.step();
+        if let Err(e) = b.send().await {
+            return crashed(e, Some(&mut sumo));
+        }
     }
 
     let mut time = 2.0 * STEP_LENGTH_S;
