@@ -133,7 +133,7 @@ async fn standing_still_is_blocked_after_180_s() {
         extra_routes: Vec::new(),
         additional: Vec::new(),
     };
-    let out = run_episode(&net, spec, &plan, &mut StandStill, &cfg, 0)
+    let out = run_episode(&net, spec, &plan, &mut StandStill, &cfg, 0, &[])
         .await
         .unwrap();
     assert_eq!(out.record.status.as_str(), "Failed - Agent got blocked");
@@ -206,6 +206,7 @@ fn a_sumo_killed_mid_route_is_recorded_and_the_batch_goes_on() {
         shard: None,
         out_dir: dir.path().join("out"),
         only: Vec::new(),
+        events: Default::default(),
     };
     let make = || {
         Box::new(KillSumo {

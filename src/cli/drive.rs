@@ -33,6 +33,11 @@ pub struct DriveArgs {
     /// No background traffic at all.
     #[arg(long)]
     pub no_traffic: bool,
+    /// Scripted events (pedestrian stepping out, red-light runner, hard-braking leader,
+    /// oncoming traffic on an unprotected left) placed per km on routes whose file pins
+    /// none; 0 for none.
+    #[arg(long, default_value_t = 4.0)]
+    pub events_per_km: f64,
 }
 
 #[derive(Debug, Args)]
@@ -110,11 +115,14 @@ fn traffic(args: &DriveArgs, net: &Net) -> Option<TrafficConfig> {
         return None;
     }
     let km = NetInfo::of(net).drivable_km;
-    let vehicles = args
-        .vehicles
-        .unwrap_or_else(|| ((km * VEHICLES_PER_LANE_KM).round() as usize).min(MAX_DEFAULT_VEHICLES));
+    let vehicles = args.vehicles.unwrap_or_else(|| {
+        ((km * VEHICLES_PER_LANE_KM).round() as usize).min(MAX_DEFAULT_VEHICLES)
+    });
     let pedestrians = args.pedestrians.unwrap_or(vehicles / 2);
-    Some(TrafficConfig { vehicles, pedestrians })
+    Some(TrafficConfig {
+        vehicles,
+        pedestrians,
+    })
 }
 
 fn batch_config(
@@ -143,12 +151,18 @@ fn batch_config(
         shard: None,
         out_dir: out,
         only: Vec::new(),
+        events: crate::eval::batch::EventsConfig {
+            pinned: Default::default(),
+            per_km: drive.events_per_km,
+        },
     }
 }
 
 fn read_routes(path: &Path, net: &Net, carla: bool) -> anyhow::Result<RouteFile> {
     let coords = if carla {
-        Coords::Carla { net_offset: crate::geom::Vector2::from(net.location.net_offset) }
+        Coords::Carla {
+            net_offset: crate::geom::Vector2::from(net.location.net_offset),
+        }
     } else {
         Coords::Net
     };
@@ -156,15 +170,29 @@ fn read_routes(path: &Path, net: &Net, carla: bool) -> anyhow::Result<RouteFile>
 }
 
 /// After each route: its line on the terminal and its picture in `out`.
-fn report_route(out: &Path, rec: &crate::eval::RouteRecord, ep: &crate::sim::EpisodeOutcome, plan: &crate::scenario::PlannedRoute, net: &Net) {
+fn report_route(
+    out: &Path,
+    rec: &crate::eval::RouteRecord,
+    ep: &crate::sim::EpisodeOutcome,
+    plan: &crate::scenario::PlannedRoute,
+    net: &Net,
+) {
     print_record(rec);
     let marks: Vec<(crate::geom::Point2, &str)> = ep
         .infractions
         .iter()
-        .map(|i| (crate::geom::Point2::new(i.location[0], i.location[1]), i.kind.key()))
+        .map(|i| {
+            (
+                crate::geom::Point2::new(i.location[0], i.location[1]),
+                i.kind.key(),
+            )
+        })
         .collect();
     let opts = crate::plot::PlotOptions {
-        title: Some(format!("{} DS {:.1} RC {:.1}", rec.route_id, rec.scores.score_composed.0, rec.scores.score_route.0)),
+        title: Some(format!(
+            "{} DS {:.1} RC {:.1}",
+            rec.route_id, rec.scores.score_composed.0, rec.scores.score_route.0
+        )),
         ..Default::default()
     };
     let path = out.join(format!("route_{}.png", plan.id));
@@ -176,8 +204,13 @@ fn report_route(out: &Path, rec: &crate::eval::RouteRecord, ep: &crate::sim::Epi
 fn print_record(r: &crate::eval::RouteRecord) {
     println!(
         "route {}: {}  DS {:.2}  RC {:.2}  IS {:.3}  ({:.1} s game time, {:.1} s wall)",
-        r.route_id, r.status.as_str(), r.scores.score_composed.0, r.scores.score_route.0, r.scores.score_penalty.0,
-        r.meta.duration_game, r.meta.duration_system
+        r.route_id,
+        r.status.as_str(),
+        r.scores.score_composed.0,
+        r.scores.score_route.0,
+        r.scores.score_penalty.0,
+        r.meta.duration_game,
+        r.meta.duration_system
     );
     for kind in crate::eval::InfractionKind::ALL {
         for m in r.infractions.get(kind) {
@@ -192,30 +225,58 @@ pub fn run(args: RunArgs) -> anyhow::Result<ExitCode> {
     let routes_path = match &args.routes {
         Some(p) => p.clone(),
         None => {
-            let stem = Path::new(&args.net).file_stem().and_then(|s| s.to_str()).unwrap_or("net");
+            let stem = Path::new(&args.net)
+                .file_stem()
+                .and_then(|s| s.to_str())
+                .unwrap_or("net");
             let stem = stem.trim_end_matches(".net");
-            crate::provision::project_root().join("routes").join(format!("{stem}_short.xml"))
+            crate::provision::project_root()
+                .join("routes")
+                .join(format!("{stem}_short.xml"))
         }
     };
     let routes = read_routes(&routes_path, &net, args.drive.carla_coords)
         .with_context(|| format!("no route file for --net {} (pass --routes FILE)", args.net))?;
-    let route_id = args.route.clone().unwrap_or_else(|| routes.routes[0].id.clone());
+    let route_id = args
+        .route
+        .clone()
+        .unwrap_or_else(|| routes.routes[0].id.clone());
     if routes.get(&route_id).is_none() {
-        bail!("--route {route_id}: no such route in {}", routes_path.display());
+        bail!(
+            "--route {route_id}: no such route in {}",
+            routes_path.display()
+        );
     }
     let out = args.out.clone().unwrap_or_else(|| {
-        let stem = net_path.file_stem().and_then(|s| s.to_str()).unwrap_or("net").trim_end_matches(".net").to_string();
+        let stem = net_path
+            .file_stem()
+            .and_then(|s| s.to_str())
+            .unwrap_or("net")
+            .trim_end_matches(".net")
+            .to_string();
         PathBuf::from("out").join(format!("run-{stem}-{route_id}"))
     });
     make_agent(&args.drive.agent)?;
     let mut cfg = batch_config(&args.drive, routes, net_path, &net, out.clone(), args.gui);
     cfg.only = vec![route_id];
-    eprintln!("driving route {} of {} with the {} agent ...", cfg.only[0], routes_path.display(), args.drive.agent);
+    cfg.events.pinned = crate::scenario::events::read_scenarios(&routes_path)?;
+    eprintln!(
+        "driving route {} of {} with the {} agent ...",
+        cfg.only[0],
+        routes_path.display(),
+        args.drive.agent
+    );
     let agent = args.drive.agent.clone();
     let make = move || make_agent(&agent).expect("checked above");
-    let results = run_batch(&cfg, &make, &|rec, ep, plan, net| report_route(&out, rec, ep, plan, net))?;
+    let results = run_batch(&cfg, &make, &|rec, ep, plan, net| {
+        report_route(&out, rec, ep, plan, net)
+    })?;
     println!("results: {}", out.join("results.json").display());
-    Ok(if results.records.is_empty() { ExitCode::from(1) } else { ExitCode::SUCCESS })
+    Ok(if results.records.is_empty() {
+        ExitCode::from(1)
+    } else {
+        ExitCode::SUCCESS
+    })
 }
 
 pub fn eval(args: EvalArgs) -> anyhow::Result<ExitCode> {
@@ -226,11 +287,19 @@ pub fn eval(args: EvalArgs) -> anyhow::Result<ExitCode> {
     cfg.jobs = args.jobs.max(1);
     cfg.resume = args.resume;
     cfg.only = args.only.clone();
-    cfg.shard = args.shard.as_deref().map(Shard::parse).transpose().map_err(anyhow::Error::msg)?;
+    cfg.shard = args
+        .shard
+        .as_deref()
+        .map(Shard::parse)
+        .transpose()
+        .map_err(anyhow::Error::msg)?;
+    cfg.events.pinned = crate::scenario::events::read_scenarios(&args.routes)?;
     let agent = args.drive.agent.clone();
     let make = move || make_agent(&agent).expect("checked above");
     let out = args.out.clone();
-    let results = run_batch(&cfg, &make, &|rec, ep, plan, net| report_route(&out, rec, ep, plan, net))?;
+    let results = run_batch(&cfg, &make, &|rec, ep, plan, net| {
+        report_route(&out, rec, ep, plan, net)
+    })?;
     if let Some(g) = &results.global_record {
         println!(
             "{} routes: DS {:.2}  RC {:.2}  IS {:.3}",
@@ -251,10 +320,16 @@ pub fn merge_dirs(args: MergeArgs) -> anyhow::Result<ExitCode> {
         .map(|d| Results::read(&d.join("results.json")))
         .collect::<Result<Vec<_>, _>>()?;
     let merged = merge(&parts);
-    std::fs::create_dir_all(&args.out).with_context(|| format!("creating {}", args.out.display()))?;
+    std::fs::create_dir_all(&args.out)
+        .with_context(|| format!("creating {}", args.out.display()))?;
     merged.write(&args.out.join("results.json"))?;
     std::fs::write(args.out.join("summary.md"), summary_markdown(&merged))
         .with_context(|| format!("writing {}", args.out.join("summary.md").display()))?;
-    println!("{} records from {} parts: {}", merged.records.len(), parts.len(), args.out.join("results.json").display());
+    println!(
+        "{} records from {} parts: {}",
+        merged.records.len(),
+        parts.len(),
+        args.out.join("results.json").display()
+    );
     Ok(ExitCode::SUCCESS)
 }

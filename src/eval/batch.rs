@@ -8,6 +8,7 @@
 use super::{summary_markdown, Results, RouteRecord};
 use crate::agent::Agent;
 use crate::net::Net;
+use crate::scenario::events::{place_events, ScenarioMap};
 use crate::scenario::{plan_route, PlanError, PlanOptions, PlannedRoute, RouteFile};
 use crate::sim::{run_episode, EpisodeConfig, EpisodeOutcome};
 use std::collections::VecDeque;
@@ -59,6 +60,17 @@ pub struct BatchConfig {
     pub out_dir: PathBuf,
     /// Only these route ids (all when empty).
     pub only: Vec<String>,
+    /// Scripted events: pinned per route id (from the route file), else generated.
+    pub events: EventsConfig,
+}
+
+/// Where a route's scripted events come from.
+#[derive(Clone, Debug, Default)]
+pub struct EventsConfig {
+    /// Events given in the route file (`<scenario>` elements), by route id.
+    pub pinned: ScenarioMap,
+    /// Events per km placed (seeded) on routes without pinned ones; 0 = none.
+    pub per_km: f64,
 }
 
 /// What stops a batch before or between routes (a crashed route is a record).
@@ -176,8 +188,25 @@ pub fn run_batch(
                     let mut agent = make_agent();
                     let mut ep = cfg.episode.clone();
                     ep.work_dir = cfg.episode.work_dir.join(format!("route_{pos}"));
+                    let events = match cfg.events.pinned.get(&spec.id) {
+                        Some(pinned) => pinned.clone(),
+                        None => place_events(
+                            net,
+                            plan,
+                            cfg.episode.seed ^ (*pos as u64) << 8,
+                            cfg.events.per_km,
+                        ),
+                    };
                     let out = rt
-                        .block_on(run_episode(net, spec, plan, agent.as_mut(), &ep, *pos))
+                        .block_on(run_episode(
+                            net,
+                            spec,
+                            plan,
+                            agent.as_mut(),
+                            &ep,
+                            *pos,
+                            &events,
+                        ))
                         .map(|o| (k, o))
                         .map_err(|source| BatchError::Episode {
                             route: spec.id.clone(),

@@ -7,6 +7,7 @@ use crate::control::{Control, EgoState, KinematicBicycle};
 use crate::eval::{FinishInfo, Infraction, RouteCriteria, RouteRecord, RouteStatus};
 use crate::geom::{Point2, Pose2};
 use crate::net::Net;
+use crate::scenario::events::{EventRunner, ScenarioSpec};
 use crate::scenario::{demand_xml, DemandConfig, DemandEdges, PlannedRoute, RouteSpec};
 use crate::traci::constants::TL_RED_YELLOW_GREEN_STATE;
 use crate::traci::subscription::{subscribe, subscribe_context, Domain};
@@ -95,9 +96,11 @@ pub enum EpisodeError {
     Io { dir: String, source: std::io::Error },
     #[error(transparent)]
     Demand(#[from] crate::scenario::DemandError),
+    #[error(transparent)]
+    Events(#[from] crate::scenario::events::PlaceError),
 }
 
-/// Drive `plan` (route `spec`, record `index`) with `agent`.
+/// Drive `plan` (route `spec`, record `index`) with `agent`, with the scripted `events`.
 ///
 /// A SUMO that fails to start or dies mid-route gives a record with status
 /// "Failed - Simulation crashed" and the route completion reached so far.
@@ -108,8 +111,10 @@ pub async fn run_episode(
     agent: &mut dyn Agent,
     cfg: &EpisodeConfig,
     index: usize,
+    events: &[ScenarioSpec],
 ) -> Result<EpisodeOutcome, EpisodeError> {
     let wall = Instant::now();
+    let mut runner = EventRunner::new(net, plan, events)?;
     let io = |source| EpisodeError::Io {
         dir: cfg.work_dir.display().to_string(),
         source,
@@ -191,6 +196,7 @@ pub async fn run_episode(
         cfg,
         &sumo_cfg,
         &mut criteria,
+        &mut runner,
         &mut driven,
         &mut agent_errors,
     )
@@ -221,6 +227,7 @@ async fn drive(
     cfg: &EpisodeConfig,
     sumo_cfg: &SumoConfig,
     criteria: &mut RouteCriteria<'_>,
+    events: &mut EventRunner,
     driven: &mut Vec<Point2>,
     agent_errors: &mut usize,
 ) -> Option<RouteStatus> {
@@ -346,6 +353,7 @@ async fn drive(
     }
 
     let mut time = 2.0 * STEP_LENGTH_S;
+    let mut progress = 0usize;
     let max_ticks = ((criteria.timeout().0 + 10.0) / STEP_LENGTH_S) as usize;
     for _tick in 0..max_ticks {
         let ego = Ego {
@@ -372,7 +380,9 @@ async fn drive(
                         rel.x,
                         rel.y,
                         a.speed,
-                        crate::units::Radians(a.pose.yaw - world.ego.pose.yaw).wrapped().degrees()
+                        crate::units::Radians(a.pose.yaw - world.ego.pose.yaw)
+                            .wrapped()
+                            .degrees()
                     )
                 })
                 .collect();
@@ -399,14 +409,38 @@ async fn drive(
             }
         };
         bicycle.step(&mut state, &control, Seconds(STEP_LENGTH_S));
+        progress = route_progress(plan, progress, state.pose.position());
         let mut b = c.batch();
         b.push(vehicle::move_to_xy(EGO_ID, place(&state)));
+        let scripted = events.tick(&mut b, plan.dense[progress].s, time);
         b.step();
-        if let Err(e) = b.send().await {
-            return crashed(e, Some(&mut sumo));
+        match b.send().await {
+            Ok(mut reply) => {
+                for h in scripted {
+                    if let Err(e) = reply.get(h) {
+                        tracing::debug!(error = %e, "a scripted event's command was refused");
+                    }
+                }
+            }
+            Err(e) => return crashed(e, Some(&mut sumo)),
         }
         time += STEP_LENGTH_S;
     }
     let _ = c.close().await;
     None
 }
+
+/// Index of the dense-route point nearest to `p`, searched a little ahead of the last
+/// one (progress never goes back).
+fn route_progress(plan: &PlannedRoute, last: usize, p: Point2) -> usize {
+    let end = (last + PROGRESS_WINDOW).min(plan.dense.len());
+    (last..end)
+        .min_by(|&a, &b| {
+            let (da, db) = ((plan.dense[a].p - p).norm(), (plan.dense[b].p - p).norm());
+            da.total_cmp(&db).then(a.cmp(&b))
+        })
+        .unwrap_or(last)
+}
+
+/// Dense points (about a metre each) searched ahead for the ego's route progress.
+const PROGRESS_WINDOW: usize = 30;
