@@ -228,3 +228,133 @@ fn a_sumo_killed_mid_route_is_recorded_and_the_batch_goes_on() {
     assert_eq!(written.records.len(), 2);
     assert!(dir.path().join("out/summary.md").is_file());
 }
+
+fn batch(
+    routes: RouteFile,
+    net_path: std::path::PathBuf,
+    out: std::path::PathBuf,
+    traffic: bool,
+) -> tat_sumo::eval::batch::BatchConfig {
+    use tat_sumo::eval::batch::{BatchConfig, EventsConfig};
+    BatchConfig {
+        routes,
+        net_path: net_path.clone(),
+        episode: EpisodeConfig {
+            net_path,
+            seed: 7,
+            traffic: traffic.then_some(tat_sumo::sim::TrafficConfig {
+                vehicles: 60,
+                pedestrians: 30,
+            }),
+            ego: EgoSpec::default(),
+            gui: false,
+            work_dir: out.join("sumo"),
+            extra_routes: Vec::new(),
+            additional: Vec::new(),
+        },
+        jobs: 1,
+        resume: false,
+        shard: None,
+        out_dir: out,
+        only: Vec::new(),
+        events: EventsConfig {
+            pinned: Default::default(),
+            per_km: if traffic { 4.0 } else { 0.0 },
+        },
+    }
+}
+
+fn expert() -> Box<dyn Agent> {
+    Box::new(tat_sumo::agent::expert::ExpertAgent::default())
+}
+
+/// The expert on an empty town05 route: completed, DS 100, no infraction.
+#[test]
+fn expert_drives_a_clean_route_with_ds_100() {
+    let mut routes = RouteFile::read(&root().join("routes/town05_short.xml"), Coords::Net).unwrap();
+    routes.routes.truncate(1);
+    let dir = tempfile::tempdir().unwrap();
+    let cfg = batch(
+        routes,
+        root().join("sumo-nets/town05.net.xml"),
+        dir.path().to_path_buf(),
+        false,
+    );
+    let r = tat_sumo::eval::batch::run_batch(&cfg, &expert, &|_, _, _, _| {}).unwrap();
+    let rec = &r.records[0];
+    assert_eq!(rec.status.as_str(), "Completed");
+    assert_eq!(rec.scores.score_composed.0, 100.0);
+    assert_eq!(rec.scores.score_penalty.0, 1.0);
+    assert!(tat_sumo::eval::InfractionKind::ALL
+        .iter()
+        .all(|&k| rec.count(k) == 0));
+}
+
+/// Same seed, same inputs: the same results.json, bit for bit, apart from the
+/// wall-clock `duration_system` — with traffic, pedestrians and scripted events.
+#[test]
+fn same_seed_same_results() {
+    let mut routes = RouteFile::read(&root().join("routes/town05_short.xml"), Coords::Net).unwrap();
+    routes.routes.truncate(2);
+    let net = root().join("sumo-nets/town05.net.xml");
+    let runs: Vec<String> = (0..2)
+        .map(|_| {
+            let dir = tempfile::tempdir().unwrap();
+            let cfg = batch(routes.clone(), net.clone(), dir.path().to_path_buf(), true);
+            tat_sumo::eval::batch::run_batch(&cfg, &expert, &|_, _, _, _| {}).unwrap();
+            let text = std::fs::read_to_string(dir.path().join("results.json")).unwrap();
+            // Blank the wall-clock fields only.
+            text.lines()
+                .map(|l| {
+                    if l.contains("\"duration_system\"") {
+                        "duration_system"
+                    } else {
+                        l
+                    }
+                })
+                .collect::<Vec<_>>()
+                .join("\n")
+        })
+        .collect();
+    assert!(runs[0].contains("RouteScenario_1"));
+    assert_eq!(runs[0], runs[1]);
+}
+
+/// A net nobody here made (one of SUMO's own), routes in the net's coordinates and
+/// in CARLA world coordinates: the expert drives them with no change to the code.
+#[test]
+fn expert_drives_a_foreign_net_in_net_and_carla_coordinates() {
+    let home = crate::util::sumo().home.expect("SUMO_HOME");
+    let net_path = home.join("tools/game/grid6/grid6.net.xml");
+    let net = Net::from_file(&net_path).unwrap();
+    let routes = tat_sumo::scenario::generate_routes(
+        &net,
+        &tat_sumo::scenario::GenConfig::new("grid6", 2, 150.0, 300.0, 4),
+    )
+    .unwrap();
+    let dir = tempfile::tempdir().unwrap();
+    let off = tat_sumo::geom::Vector2::from(net.location.net_offset);
+    let mut carla = routes.clone();
+    for r in &mut carla.routes {
+        for k in &mut r.keypoints {
+            (k.x, k.y) = tat_sumo::geom::net_to_carla(k.xy(), off);
+        }
+    }
+    let carla_path = dir.path().join("carla.xml");
+    std::fs::write(&carla_path, carla.to_xml()).unwrap();
+    let carla_read = RouteFile::read(&carla_path, Coords::Carla { net_offset: off }).unwrap();
+    for (name, file) in [("net", routes), ("carla", carla_read)] {
+        let out = dir.path().join(name);
+        let cfg = batch(file, net_path.clone(), out, false);
+        let r = tat_sumo::eval::batch::run_batch(&cfg, &expert, &|_, _, _, _| {}).unwrap();
+        for rec in &r.records {
+            assert_eq!(
+                rec.status.as_str(),
+                "Completed",
+                "{name}: {:?}",
+                rec.infractions
+            );
+            assert!(rec.scores.score_route.0 == 100.0);
+        }
+    }
+}
