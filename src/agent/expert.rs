@@ -500,21 +500,14 @@ impl ExpertAgent {
         let hi = (lo + window).min(n - 2);
         let mut best = (f64::INFINITY, lo, 0.0, 0.0);
         for i in lo..=hi {
-            let a = r.pts[i];
-            let ab = r.pts[i + 1] - a;
-            let len2 = ab.norm_squared();
-            let t = if len2 > 0.0 {
-                ((p - a).dot(&ab) / len2).clamp(0.0, 1.0)
-            } else {
-                0.0
-            };
-            let foot = a + ab * t;
-            let d = (p - foot).norm();
-            if d < best.0 - 1e-9 {
-                let len = len2.sqrt();
-                let cross = ab.x * (p.y - a.y) - ab.y * (p.x - a.x);
-                let lat = if len > 0.0 { cross / len } else { 0.0 };
-                best = (d, i, r.s[i] + t * (r.s[i + 1] - r.s[i]), lat);
+            let sp = crate::geom::project_on_segment(r.pts[i], r.pts[i + 1], p);
+            if sp.distance < best.0 - 1e-9 {
+                best = (
+                    sp.distance,
+                    i,
+                    r.s[i] + sp.t * (r.s[i + 1] - r.s[i]),
+                    sp.lateral,
+                );
             }
         }
         let (_, i, s, lat) = best;

@@ -15,7 +15,7 @@
 mod polyline;
 mod pose;
 
-pub use polyline::{PolyLine, Projection};
+pub use polyline::{project_on_segment, PolyLine, Projection, SegmentProjection};
 pub use pose::{carla_to_net, net_to_carla, Pose2};
 
 pub use crate::units::{NavHeadingDeg, Radians};

@@ -26,6 +26,38 @@ pub struct Projection {
     pub segment: usize,
 }
 
+/// Where a point projects onto one segment.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SegmentProjection {
+    /// Fraction along the segment of the foot point, in [0, 1].
+    pub t: f64,
+    pub foot: Point2,
+    /// Distance from the point to the foot point, metres.
+    pub distance: f64,
+    /// Signed offset, positive to the left of a → b (0 for a zero-length segment).
+    pub lateral: f64,
+}
+
+/// Project `p` onto the segment from `a` to `b` (clamped to it).
+pub fn project_on_segment(a: Point2, b: Point2, p: Point2) -> SegmentProjection {
+    let ab = b - a;
+    let len2 = ab.norm_squared();
+    let t = if len2 > 0.0 {
+        ((p - a).dot(&ab) / len2).clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    let foot = a + ab * t;
+    let len = len2.sqrt();
+    let cross = ab.x * (p.y - a.y) - ab.y * (p.x - a.x);
+    SegmentProjection {
+        t,
+        foot,
+        distance: (p - foot).norm(),
+        lateral: if len > 0.0 { cross / len } else { 0.0 },
+    }
+}
+
 impl PolyLine {
     /// A polyline through `points`. Returns `None` for an empty list.
     pub fn new(points: Vec<Point2>) -> Option<Self> {
@@ -125,24 +157,14 @@ impl PolyLine {
             segment: 0,
         };
         for i in 0..self.points.len() - 1 {
-            let a = self.points[i];
-            let ab = self.points[i + 1] - a;
-            let len2 = ab.norm_squared();
-            let t = if len2 > 0.0 {
-                ((p - a).dot(&ab) / len2).clamp(0.0, 1.0)
-            } else {
-                0.0
-            };
-            let foot = a + ab * t;
-            let d = (p - foot).norm();
-            if d < best.distance {
-                let cross = ab.x * (p.y - a.y) - ab.y * (p.x - a.x);
-                let len = len2.sqrt();
+            let sp = project_on_segment(self.points[i], self.points[i + 1], p);
+            if sp.distance < best.distance {
+                let len = (self.points[i + 1] - self.points[i]).norm();
                 best = Projection {
-                    s: self.accum[i] + t * len,
-                    lateral: if len > 0.0 { cross / len } else { 0.0 },
-                    distance: d,
-                    foot,
+                    s: self.accum[i] + sp.t * len,
+                    lateral: sp.lateral,
+                    distance: sp.distance,
+                    foot: sp.foot,
                     segment: i,
                 };
             }

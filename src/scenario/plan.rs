@@ -272,13 +272,20 @@ fn densify(net: &Net, steps: &[RouteStep], spacing: f64) -> Vec<DensePoint> {
             let (p, lane) = if changes == 0 {
                 (net.lane(run[0].lane).point_at(pos), run[0].lane)
             } else {
-                let t = if span > 0.0 { ((pos - a) / span - 0.2) / 0.6 } else { 1.0 };
+                let t = if span > 0.0 {
+                    ((pos - a) / span - 0.2) / 0.6
+                } else {
+                    1.0
+                };
                 let f = smoothstep(t.clamp(0.0, 1.0)) * changes as f64;
                 let lo = (f.floor() as usize).min(changes - 1);
                 let w = f - lo as f64;
                 let p0 = net.lane(run[lo].lane).point_at(pos);
                 let p1 = net.lane(run[lo + 1].lane).point_at(pos);
-                (p0 + (p1 - p0) * w, run[(f.round() as usize).min(changes)].lane)
+                (
+                    p0 + (p1 - p0) * w,
+                    run[(f.round() as usize).min(changes)].lane,
+                )
             };
             if pts.last().is_none_or(|(q, _)| (q - p).norm() > 1e-6) {
                 pts.push((p, lane));

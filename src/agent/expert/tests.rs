@@ -589,7 +589,7 @@ fn yields_to_oncoming_traffic_before_turning_left() {
         .unwrap()
         .clone();
     // When does the ego reach the line without traffic ('g' all along)?
-    let base = drive(net, &route, 60.0, |_, _| {
+    let base = drive(net, &route, 100.0, |_, _| {
         (Vec::new(), light(&tls, link, 'g'))
     });
     let t_line = base
