@@ -1,5 +1,6 @@
 //! The integration test binary: one module per area. Tests start a real `sumo`.
 
+mod criteria;
 mod events;
 mod net_info;
 mod net_route;
