@@ -295,7 +295,7 @@ fn rolling_through_a_stop_sign_is_one_stop_infraction_per_sign() {
 #[test]
 fn driving_on_the_sidewalk_hits_the_layout_once_and_goes_outside_the_route_lanes() {
     let (path, _) = town("town05");
-    // A route whose first 80 m are on one straight lane.
+    // A route whose first 80 m are on one straight lane, the rightmost one cars use.
     let (spec, _) = town05_route(|net, p| {
         let lane = net.lane(p.steps[0].lane);
         let rightmost = net
