@@ -131,6 +131,7 @@ fn drive(
             work_dir: dir.path().join("sumo"),
             extra_routes: Vec::new(),
             additional: Vec::new(),
+            progress_every_s: None,
         },
         jobs: 1,
         resume: false,

@@ -132,6 +132,7 @@ async fn standing_still_is_blocked_after_180_s() {
         work_dir: dir.path().to_path_buf(),
         extra_routes: Vec::new(),
         additional: Vec::new(),
+        progress_every_s: None,
     };
     let out = run_episode(&net, spec, &plan, &mut StandStill, &cfg, 0, &[])
         .await
@@ -200,6 +201,7 @@ fn a_sumo_killed_mid_route_is_recorded_and_the_batch_goes_on() {
             work_dir: work.clone(),
             extra_routes: Vec::new(),
             additional: Vec::new(),
+            progress_every_s: None,
         },
         jobs: 1,
         resume: false,
@@ -251,6 +253,7 @@ fn batch(
             work_dir: out.join("sumo"),
             extra_routes: Vec::new(),
             additional: Vec::new(),
+            progress_every_s: None,
         },
         jobs: 1,
         resume: false,

@@ -144,6 +144,7 @@ fn batch_config(
             work_dir: out.join("sumo"),
             extra_routes: Vec::new(),
             additional: Vec::new(),
+            progress_every_s: None,
         },
         net_path,
         jobs: 1,
@@ -259,6 +260,7 @@ pub fn run(args: RunArgs) -> anyhow::Result<ExitCode> {
     make_agent(&args.drive.agent)?;
     let mut cfg = batch_config(&args.drive, routes, net_path, &net, out.clone(), args.gui);
     cfg.only = vec![route_id];
+    cfg.episode.progress_every_s = Some(10.0);
     cfg.events.pinned = crate::scenario::events::read_scenarios(&routes_path)?;
     eprintln!(
         "driving route {} of {} with the {} agent ...",

@@ -76,6 +76,9 @@ pub struct EpisodeConfig {
     pub extra_routes: Vec<PathBuf>,
     /// SUMO additional files (e.g. traffic-light programs a scenario pins).
     pub additional: Vec<PathBuf>,
+    /// Log a progress line (game time, route completion, speed) every this many
+    /// seconds of game time; `None` for none.
+    pub progress_every_s: Option<f64>,
 }
 
 /// What an episode produced.
@@ -366,6 +369,18 @@ async fn drive(
         let world = world_from_subscriptions(time, EGO_ID, ego, c.subscriptions());
         driven.push(state.pose.position());
         let outcome = criteria.tick(&world);
+        if let Some(every) = cfg.progress_every_s {
+            if (time / STEP_LENGTH_S).round() as u64 % ((every / STEP_LENGTH_S).round().max(1.0) as u64) == 0 {
+                tracing::info!(
+                    "route {}: {:.0} s, RC {:.1} %, {:.1} m/s, {} infractions",
+                    plan.id,
+                    time,
+                    criteria.route_completion().0,
+                    state.speed,
+                    criteria.infractions().len()
+                );
+            }
+        }
         for inf in &outcome.infractions {
             // Who was where, for people reading logs (TAT_SUMO_LOG=debug).
             let near: Vec<String> = world
