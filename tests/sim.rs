@@ -361,3 +361,59 @@ fn expert_drives_a_foreign_net_in_net_and_carla_coordinates() {
         }
     }
 }
+
+fn blank_wall_clock(text: &str) -> String {
+    text.lines()
+        .map(|l| {
+            if l.contains("\"duration_system\"") {
+                "duration_system"
+            } else {
+                l
+            }
+        })
+        .collect::<Vec<_>>()
+        .join("\n")
+}
+
+/// Three shards merged equal one unsharded run, and a run stopped after its first
+/// shard and resumed equals it too (wall-clock fields aside).
+#[test]
+fn shards_merged_and_resumed_runs_equal_the_unsharded_run() {
+    use tat_sumo::eval::batch::{run_batch, Shard};
+    let mut routes = RouteFile::read(&root().join("routes/town05_short.xml"), Coords::Net).unwrap();
+    routes.routes.truncate(3);
+    let net = root().join("sumo-nets/town05.net.xml");
+    let dir = tempfile::tempdir().unwrap();
+    let run = |out: &str, shard: Option<Shard>, resume: bool| {
+        let mut cfg = batch(routes.clone(), net.clone(), dir.path().join(out), false);
+        cfg.shard = shard;
+        cfg.resume = resume;
+        run_batch(&cfg, &expert, &|_, _, _, _| {}).unwrap()
+    };
+    run("all", None, false);
+    let parts: Vec<_> = (0..3)
+        .map(|i| {
+            run(
+                &format!("shard{i}"),
+                Some(Shard { index: i, count: 3 }),
+                false,
+            )
+        })
+        .collect();
+    assert!(
+        parts.iter().all(|p| p.records.len() == 1),
+        "disjoint shards of one route each"
+    );
+    let merged = tat_sumo::eval::merge(&parts);
+    merged.write(&dir.path().join("merged.json")).unwrap();
+    let whole = std::fs::read_to_string(dir.path().join("all/results.json")).unwrap();
+    let merged = std::fs::read_to_string(dir.path().join("merged.json")).unwrap();
+    assert_eq!(blank_wall_clock(&whole), blank_wall_clock(&merged));
+
+    // Stopped after shard 0's route, then resumed over the whole file.
+    run("resumed", Some(Shard { index: 0, count: 3 }), false);
+    let resumed = run("resumed", None, true);
+    assert_eq!(resumed.records.len(), 3);
+    let resumed = std::fs::read_to_string(dir.path().join("resumed/results.json")).unwrap();
+    assert_eq!(blank_wall_clock(&whole), blank_wall_clock(&resumed));
+}
