@@ -6,7 +6,7 @@
 use crate::util::root;
 use tat_sumo::agent::{Agent, AgentError, AgentInput, AgentOutput, RouteContext, Sensors};
 use tat_sumo::control::WaypointController;
-use tat_sumo::eval::batch::{run_batch, BatchConfig, EventsConfig};
+use tat_sumo::eval::batch::{run_batch, BatchConfig};
 use tat_sumo::eval::{InfractionKind, RouteRecord};
 use tat_sumo::geom::{Point2, Vector2};
 use tat_sumo::net::Net;
@@ -14,7 +14,6 @@ use tat_sumo::scenario::events::{EventKind, ScenarioSpec};
 use tat_sumo::scenario::{
     generate_routes, plan_route, Coords, GenConfig, PlanOptions, PlannedRoute, RouteFile, RouteSpec,
 };
-use tat_sumo::sim::{EgoSpec, EpisodeConfig};
 use tat_sumo::units::MetersPerSecond;
 
 /// Follows a dense route (its own, or the episode's) at `speed`, `offset` metres to
@@ -116,30 +115,15 @@ fn drive(
     cfg: impl FnOnce(&mut BatchConfig),
 ) -> RouteRecord {
     let dir = tempfile::tempdir().unwrap();
-    let mut c = BatchConfig {
-        routes: RouteFile {
+    let mut c = BatchConfig::new(
+        RouteFile {
             path: None,
             routes: vec![spec],
         },
-        net_path: net_path.to_path_buf(),
-        episode: EpisodeConfig {
-            net_path: net_path.to_path_buf(),
-            seed: 5,
-            traffic: None,
-            ego: EgoSpec::default(),
-            gui: false,
-            work_dir: dir.path().join("sumo"),
-            extra_routes: Vec::new(),
-            additional: Vec::new(),
-            progress_every_s: None,
-        },
-        jobs: 1,
-        resume: false,
-        shard: None,
-        out_dir: dir.path().join("out"),
-        only: Vec::new(),
-        events: EventsConfig::default(),
-    };
+        net_path.to_path_buf(),
+        dir.path().join("out"),
+    );
+    c.episode.seed = 5;
     cfg(&mut c);
     let make = move || Box::new(agent.clone()) as Box<dyn Agent>;
     let r = run_batch(&c, &make, &|_, _, _, _| {}).unwrap();

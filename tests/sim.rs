@@ -123,17 +123,8 @@ async fn standing_still_is_blocked_after_180_s() {
     let spec = &file.routes[0];
     let plan = plan_route(&net, spec, &PlanOptions::default()).unwrap();
     let dir = tempfile::tempdir().unwrap();
-    let cfg = EpisodeConfig {
-        net_path,
-        seed: 1,
-        traffic: None,
-        ego: EgoSpec::default(),
-        gui: false,
-        work_dir: dir.path().to_path_buf(),
-        extra_routes: Vec::new(),
-        additional: Vec::new(),
-        progress_every_s: None,
-    };
+    let mut cfg = EpisodeConfig::new(net_path, dir.path().to_path_buf());
+    cfg.seed = 1;
     let out = run_episode(&net, spec, &plan, &mut StandStill, &cfg, 0, &[])
         .await
         .unwrap();
@@ -189,27 +180,9 @@ fn a_sumo_killed_mid_route_is_recorded_and_the_batch_goes_on() {
     routes.routes.truncate(2);
     let dir = tempfile::tempdir().unwrap();
     let work = dir.path().join("sumo");
-    let cfg = BatchConfig {
-        routes,
-        net_path: net_path.clone(),
-        episode: EpisodeConfig {
-            net_path,
-            seed: 3,
-            traffic: None,
-            ego: EgoSpec::default(),
-            gui: false,
-            work_dir: work.clone(),
-            extra_routes: Vec::new(),
-            additional: Vec::new(),
-            progress_every_s: None,
-        },
-        jobs: 1,
-        resume: false,
-        shard: None,
-        out_dir: dir.path().join("out"),
-        only: Vec::new(),
-        events: Default::default(),
-    };
+    let mut cfg = BatchConfig::new(routes, net_path, dir.path().join("out"));
+    cfg.episode.seed = 3;
+    cfg.episode.work_dir = work.clone();
     let make = || {
         Box::new(KillSumo {
             kill: false,
@@ -237,34 +210,14 @@ fn batch(
     out: std::path::PathBuf,
     traffic: bool,
 ) -> tat_sumo::eval::batch::BatchConfig {
-    use tat_sumo::eval::batch::{BatchConfig, EventsConfig};
-    BatchConfig {
-        routes,
-        net_path: net_path.clone(),
-        episode: EpisodeConfig {
-            net_path,
-            seed: 7,
-            traffic: traffic.then_some(tat_sumo::sim::TrafficConfig {
-                vehicles: 60,
-                pedestrians: 30,
-            }),
-            ego: EgoSpec::default(),
-            gui: false,
-            work_dir: out.join("sumo"),
-            extra_routes: Vec::new(),
-            additional: Vec::new(),
-            progress_every_s: None,
-        },
-        jobs: 1,
-        resume: false,
-        shard: None,
-        out_dir: out,
-        only: Vec::new(),
-        events: EventsConfig {
-            pinned: Default::default(),
-            per_km: if traffic { 4.0 } else { 0.0 },
-        },
-    }
+    let mut cfg = tat_sumo::eval::batch::BatchConfig::new(routes, net_path, out);
+    cfg.episode.seed = 7;
+    cfg.episode.traffic = traffic.then_some(tat_sumo::sim::TrafficConfig {
+        vehicles: 60,
+        pedestrians: 30,
+    });
+    cfg.events.per_km = if traffic { 4.0 } else { 0.0 };
+    cfg
 }
 
 fn expert() -> Box<dyn Agent> {

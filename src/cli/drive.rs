@@ -6,7 +6,7 @@ use crate::eval::batch::{run_batch, BatchConfig, Shard};
 use crate::eval::{merge, summary_markdown, Results};
 use crate::net::{Net, NetInfo};
 use crate::scenario::{Coords, RouteFile};
-use crate::sim::{EgoSpec, EpisodeConfig, TrafficConfig};
+use crate::sim::TrafficConfig;
 use anyhow::{bail, Context};
 use clap::Args;
 use std::path::{Path, PathBuf};
@@ -133,30 +133,12 @@ fn batch_config(
     out: PathBuf,
     gui: bool,
 ) -> BatchConfig {
-    BatchConfig {
-        routes,
-        episode: EpisodeConfig {
-            net_path: net_path.clone(),
-            seed: drive.seed,
-            traffic: traffic(drive, net),
-            ego: EgoSpec::default(),
-            gui,
-            work_dir: out.join("sumo"),
-            extra_routes: Vec::new(),
-            additional: Vec::new(),
-            progress_every_s: None,
-        },
-        net_path,
-        jobs: 1,
-        resume: false,
-        shard: None,
-        out_dir: out,
-        only: Vec::new(),
-        events: crate::eval::batch::EventsConfig {
-            pinned: Default::default(),
-            per_km: drive.events_per_km,
-        },
-    }
+    let mut cfg = BatchConfig::new(routes, net_path, out);
+    cfg.episode.seed = drive.seed;
+    cfg.episode.traffic = traffic(drive, net);
+    cfg.episode.gui = gui;
+    cfg.events.per_km = drive.events_per_km;
+    cfg
 }
 
 fn read_routes(path: &Path, net: &Net, carla: bool) -> anyhow::Result<RouteFile> {

@@ -64,6 +64,24 @@ pub struct BatchConfig {
     pub events: EventsConfig,
 }
 
+impl BatchConfig {
+    /// All of `routes`, one job, no resume, no shard, no scripted events; each route's
+    /// SUMO inputs under `out_dir/sumo`.
+    pub fn new(routes: RouteFile, net_path: PathBuf, out_dir: PathBuf) -> Self {
+        Self {
+            routes,
+            episode: EpisodeConfig::new(net_path.clone(), out_dir.join("sumo")),
+            net_path,
+            jobs: 1,
+            resume: false,
+            shard: None,
+            out_dir,
+            only: Vec::new(),
+            events: EventsConfig::default(),
+        }
+    }
+}
+
 /// Where a route's scripted events come from.
 #[derive(Clone, Debug, Default)]
 pub struct EventsConfig {

@@ -81,6 +81,23 @@ pub struct EpisodeConfig {
     pub progress_every_s: Option<f64>,
 }
 
+impl EpisodeConfig {
+    /// An empty town (no traffic), seed 0, the default ego, no GUI, no extra files.
+    pub fn new(net_path: PathBuf, work_dir: PathBuf) -> Self {
+        Self {
+            net_path,
+            seed: 0,
+            traffic: None,
+            ego: EgoSpec::default(),
+            gui: false,
+            work_dir,
+            extra_routes: Vec::new(),
+            additional: Vec::new(),
+            progress_every_s: None,
+        }
+    }
+}
+
 /// What an episode produced.
 #[derive(Clone, Debug)]
 pub struct EpisodeOutcome {
