@@ -287,13 +287,10 @@ async fn drive(
         return crashed(e, Some(&mut sumo));
     }
 
-    let ctx = {
-        let sparse = sparse_plan(plan, net);
-        (sparse.clone(), RoutePlanner::transfuser(sparse))
-    };
-    let (sparse, planner) = ctx;
-    let Some(mut planner) = planner else {
-        return Some(RouteStatus::SimulationCrashed);
+    let sparse = sparse_plan(plan, net);
+    // A planned route has at least one dense point, so its sparse plan is never empty.
+    let Some(mut planner) = RoutePlanner::transfuser(sparse.clone()) else {
+        return Some(RouteStatus::Failed);
     };
     let route_ctx = RouteContext {
         net,
