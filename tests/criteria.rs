@@ -386,3 +386,55 @@ fn crawling_runs_out_of_time() {
     assert_eq!(r.count(InfractionKind::RouteTimeout), 1);
     assert!(r.scores.score_route.0 > 0.0 && r.scores.score_route.0 < 100.0);
 }
+
+/// The regression suite catches a broken agent: the blind agent (which ignores the
+/// lights) fails the traffic-light scenario, and the JUnit XML says why.
+#[test]
+fn regress_fails_a_scenario_for_an_agent_that_ignores_lights() {
+    use tat_sumo::eval::regress::{junit_xml, run_scenario, Scenario};
+    let s = Scenario::read(&root().join("tests/scenarios/lights_on_a_long_block.toml")).unwrap();
+    let dir = tempfile::tempdir().unwrap();
+    // All lights red, so a driver that ignores them must run one.
+    let (_, net) = town("town05");
+    let add = dir.path().join("red.add.xml");
+    let mut xml = String::from("<additional>\n");
+    for t in net.traffic_lights() {
+        let n = t
+            .programs
+            .first()
+            .and_then(|p| p.phases.first())
+            .map(|ph| ph.state.len())
+            .unwrap_or(0);
+        xml.push_str(&format!(
+            "  <tlLogic id=\"{}\" type=\"static\" programID=\"allred\" offset=\"0\">\n    <phase duration=\"1000\" state=\"{}\"/>\n  </tlLogic>\n",
+            t.id,
+            "r".repeat(n)
+        ));
+    }
+    xml.push_str("</additional>\n");
+    std::fs::write(&add, xml).unwrap();
+    let mut s = s;
+    s.additional.push(add);
+    let blind = || Box::new(Blind::new(6.0)) as Box<dyn Agent>;
+    let o = run_scenario(&s, &root(), &blind, dir.path()).unwrap();
+    assert!(
+        o.failures.iter().any(|f| f.starts_with("red_light: ")),
+        "{:?}",
+        o.failures
+    );
+    let x = junit_xml(&[o]);
+    assert!(
+        x.contains("failures=\"1\"")
+            && x.contains("<failure message=\"")
+            && x.contains("red_light"),
+        "{x}"
+    );
+    // The expert passes the same scenario.
+    let expert = || Box::new(tat_sumo::agent::expert::ExpertAgent::default()) as Box<dyn Agent>;
+    let o = run_scenario(&s, &root(), &expert, &dir.path().join("expert")).unwrap();
+    assert!(
+        o.failures.iter().all(|f| !f.starts_with("red_light")),
+        "{:?}",
+        o.failures
+    );
+}

@@ -317,3 +317,101 @@ pub fn merge_dirs(args: MergeArgs) -> anyhow::Result<ExitCode> {
     );
     Ok(ExitCode::SUCCESS)
 }
+
+#[derive(Debug, Args)]
+pub struct RegressArgs {
+    /// Scenario files or folders of them (`*.toml`).
+    #[arg(required = true)]
+    pub paths: Vec<PathBuf>,
+    /// The agent every scenario runs with.
+    #[arg(long, default_value = "expert")]
+    pub agent: String,
+    /// Scenarios in parallel.
+    #[arg(long, default_value_t = 1)]
+    pub jobs: usize,
+    /// Write JUnit XML here.
+    #[arg(long)]
+    pub junit: Option<PathBuf>,
+}
+
+pub fn regress(args: RegressArgs) -> anyhow::Result<ExitCode> {
+    use crate::eval::regress::{collect, junit_xml, run_scenario, Scenario};
+    let files = collect(&args.paths)?;
+    anyhow::ensure!(
+        !files.is_empty(),
+        "no scenario files (*.toml) in {:?}",
+        args.paths
+    );
+    let scenarios = files
+        .iter()
+        .map(|f| Scenario::read(f))
+        .collect::<Result<Vec<_>, _>>()?;
+    make_agent(&args.agent)?;
+    let agent = args.agent.clone();
+    let make = move || make_agent(&agent).expect("checked above");
+    let work = tempfile::tempdir().context("creating a temporary directory")?;
+    let root = crate::provision::project_root();
+    let queue =
+        std::sync::Mutex::new((0..scenarios.len()).collect::<std::collections::VecDeque<_>>());
+    let results = std::sync::Mutex::new(Vec::new());
+    std::thread::scope(|s| {
+        for _ in 0..args.jobs.max(1) {
+            s.spawn(|| loop {
+                let Some(i) = queue.lock().unwrap_or_else(|e| e.into_inner()).pop_front() else {
+                    break;
+                };
+                let out = run_scenario(
+                    &scenarios[i],
+                    &root,
+                    &make,
+                    &work.path().join(format!("s{i}")),
+                );
+                results
+                    .lock()
+                    .unwrap_or_else(|e| e.into_inner())
+                    .push((i, out));
+            });
+        }
+    });
+    let mut results = results.into_inner().unwrap_or_else(|e| e.into_inner());
+    results.sort_by_key(|(i, _)| *i);
+    let mut outcomes = Vec::new();
+    for (_, r) in results {
+        outcomes.push(r?);
+    }
+    println!(
+        "{:<6} {:<48} {:>7} {:>7} {:>8}  details",
+        "result", "scenario", "DS", "RC", "time_s"
+    );
+    for o in &outcomes {
+        let r = &o.record;
+        println!(
+            "{:<6} {:<48} {:>7.2} {:>7.2} {:>8.1}  {}",
+            if o.failures.is_empty() {
+                "pass"
+            } else {
+                "FAIL"
+            },
+            o.scenario.name,
+            r.scores.score_composed.0,
+            r.scores.score_route.0,
+            r.meta.duration_game,
+            if o.failures.is_empty() {
+                r.status.as_str().to_string()
+            } else {
+                o.failures.join("; ")
+            }
+        );
+    }
+    let failed = outcomes.iter().filter(|o| !o.failures.is_empty()).count();
+    println!("{} passed, {} failed", outcomes.len() - failed, failed);
+    if let Some(j) = &args.junit {
+        std::fs::write(j, junit_xml(&outcomes))
+            .with_context(|| format!("writing {}", j.display()))?;
+    }
+    Ok(if failed == 0 {
+        ExitCode::SUCCESS
+    } else {
+        ExitCode::from(1)
+    })
+}

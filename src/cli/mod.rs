@@ -25,6 +25,8 @@ pub enum Command {
     Eval(drive::EvalArgs),
     /// Join shard outputs into one results.json.
     Merge(drive::MergeArgs),
+    /// Run scenario files with expected outcomes; exit 1 on any failed expectation.
+    Regress(drive::RegressArgs),
     /// Questions about a road network (`net info`).
     Net(net::NetArgs),
     /// Route files: generate (`routes gen`) and check (`routes check`).
@@ -39,6 +41,7 @@ pub fn run(cli: Cli) -> anyhow::Result<ExitCode> {
         Command::Run(args) => drive::run(args),
         Command::Eval(args) => drive::eval(args),
         Command::Merge(args) => drive::merge_dirs(args),
+        Command::Regress(args) => drive::regress(args),
         Command::Net(args) => net::run(args),
         Command::Routes(args) => routes::run(args),
         Command::Bench(args) => bench::run(args),

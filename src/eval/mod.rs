@@ -43,6 +43,7 @@ pub mod batch;
 pub mod criteria;
 pub mod penalty;
 pub mod record;
+pub mod regress;
 pub mod summary;
 
 pub use criteria::{FinishInfo, RouteCriteria, TickOutcome};

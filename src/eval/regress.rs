@@ -1,0 +1,412 @@
+//! Scenario regression: short scenarios with expected outcomes, for guarding an agent
+//! in CI (`tat-sumo regress PATH...`, JUnit XML for CI systems).
+//!
+//! A scenario is a TOML file:
+//!
+//! ```toml
+//! name = "stops for a pedestrian stepping out"
+//! net = "town05"                      # town name or path
+//! seed = 1
+//! [route]
+//! file = "routes/town05_short.xml"    # relative to the project root
+//! id = "0"
+//! [traffic]                           # optional: background traffic
+//! vehicles = 0
+//! pedestrians = 0
+//! [[event]]                           # optional: scripted events
+//! kind = "pedestrian_crossing"
+//! at_m = 20
+//! [expect]                            # assertions on the route's record
+//! status = "Completed"
+//! ds_min = 80
+//! rc_min = 95
+//! max_game_time_s = 60
+//! collisions_pedestrian = 0           # any infraction key: an exact count
+//! ```
+//!
+//! Unknown keys anywhere are errors naming the file, line and key.
+
+use super::batch::{run_batch, BatchConfig};
+use super::{InfractionKind, RouteRecord};
+use crate::agent::Agent;
+use crate::scenario::events::{EventKind, ScenarioSpec};
+use crate::scenario::{Coords, RouteFile};
+use crate::sim::TrafficConfig;
+use serde::Deserialize;
+use std::collections::BTreeMap;
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+
+/// One scenario file.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Scenario {
+    pub name: String,
+    pub net: String,
+    #[serde(default)]
+    pub seed: u64,
+    pub route: RouteRef,
+    pub traffic: Option<TrafficSpec>,
+    #[serde(default, rename = "event")]
+    pub events: Vec<EventSpec>,
+    pub expect: Expect,
+    /// The file it was read from.
+    #[serde(skip)]
+    pub path: PathBuf,
+    /// SUMO additional files for the run (set by code, e.g. pinned light programs).
+    #[serde(skip)]
+    pub additional: Vec<PathBuf>,
+}
+
+/// The route a scenario drives: one route of a route file.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RouteRef {
+    pub file: PathBuf,
+    pub id: String,
+}
+
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TrafficSpec {
+    pub vehicles: usize,
+    pub pedestrians: usize,
+}
+
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct EventSpec {
+    pub kind: String,
+    pub at_m: f64,
+}
+
+/// Assertions on the record. Absent ones are not checked.
+#[derive(Clone, Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Expect {
+    pub status: Option<String>,
+    pub ds_min: Option<f64>,
+    pub rc_min: Option<f64>,
+    pub max_game_time_s: Option<f64>,
+    pub collisions_pedestrian: Option<usize>,
+    pub collisions_vehicle: Option<usize>,
+    pub collisions_layout: Option<usize>,
+    pub red_light: Option<usize>,
+    pub stop_infraction: Option<usize>,
+    pub outside_route_lanes: Option<usize>,
+    pub route_dev: Option<usize>,
+    pub route_timeout: Option<usize>,
+    pub vehicle_blocked: Option<usize>,
+}
+
+/// A scenario that cannot be used.
+#[derive(Debug, thiserror::Error)]
+pub enum RegressError {
+    #[error("cannot read {path}")]
+    Io {
+        path: String,
+        source: std::io::Error,
+    },
+    #[error("{path}:{line}:{col}: {msg}")]
+    Invalid {
+        path: String,
+        line: usize,
+        col: usize,
+        msg: String,
+    },
+    #[error("{path}: {msg}")]
+    Bad { path: String, msg: String },
+    #[error("{path}: {source}")]
+    Run {
+        path: String,
+        source: Box<super::batch::BatchError>,
+    },
+}
+
+impl Scenario {
+    /// Read and check a scenario file.
+    pub fn read(path: &Path) -> Result<Scenario, RegressError> {
+        let text = std::fs::read_to_string(path).map_err(|source| RegressError::Io {
+            path: path.display().to_string(),
+            source,
+        })?;
+        let mut s: Scenario = toml::from_str(&text).map_err(|e| {
+            let (line, col) = e.span().map(|r| line_col(&text, r.start)).unwrap_or((1, 1));
+            RegressError::Invalid {
+                path: path.display().to_string(),
+                line,
+                col,
+                msg: e.message().to_string(),
+            }
+        })?;
+        s.path = path.to_path_buf();
+        for e in &s.events {
+            if EventKind::from_name(&e.kind).is_none() {
+                return Err(RegressError::Bad {
+                    path: path.display().to_string(),
+                    msg: format!(
+                        "[[event]] kind \"{}\": expected one of {}",
+                        e.kind,
+                        EventKind::ALL
+                            .iter()
+                            .map(|k| k.name())
+                            .collect::<Vec<_>>()
+                            .join(", ")
+                    ),
+                });
+            }
+        }
+        Ok(s)
+    }
+
+    /// Every failed assertion, as "what: measured, expected".
+    pub fn check(&self, r: &RouteRecord) -> Vec<String> {
+        let mut bad = Vec::new();
+        let e = &self.expect;
+        if let Some(st) = &e.status {
+            if r.status.as_str() != st {
+                bad.push(format!("status: {:?}, expected {st:?}", r.status.as_str()));
+            }
+        }
+        if let Some(m) = e.ds_min {
+            if r.scores.score_composed.0 < m {
+                bad.push(format!(
+                    "DS: {:.2}, expected >= {m}",
+                    r.scores.score_composed.0
+                ));
+            }
+        }
+        if let Some(m) = e.rc_min {
+            if r.scores.score_route.0 < m {
+                bad.push(format!(
+                    "RC: {:.2}, expected >= {m}",
+                    r.scores.score_route.0
+                ));
+            }
+        }
+        if let Some(m) = e.max_game_time_s {
+            if r.meta.duration_game > m {
+                bad.push(format!(
+                    "game time: {:.1} s, expected <= {m} s",
+                    r.meta.duration_game
+                ));
+            }
+        }
+        for (kind, want) in self.expected_counts() {
+            let got = r.count(kind);
+            if got != want {
+                bad.push(format!("{}: {got}, expected {want}", kind.key()));
+            }
+        }
+        bad
+    }
+
+    fn expected_counts(&self) -> Vec<(InfractionKind, usize)> {
+        let e = &self.expect;
+        [
+            (InfractionKind::CollisionPedestrian, e.collisions_pedestrian),
+            (InfractionKind::CollisionVehicle, e.collisions_vehicle),
+            (InfractionKind::CollisionLayout, e.collisions_layout),
+            (InfractionKind::RedLight, e.red_light),
+            (InfractionKind::StopSign, e.stop_infraction),
+            (InfractionKind::OutsideRouteLanes, e.outside_route_lanes),
+            (InfractionKind::RouteDeviation, e.route_dev),
+            (InfractionKind::RouteTimeout, e.route_timeout),
+            (InfractionKind::VehicleBlocked, e.vehicle_blocked),
+        ]
+        .into_iter()
+        .filter_map(|(k, v)| v.map(|v| (k, v)))
+        .collect()
+    }
+}
+
+fn line_col(text: &str, offset: usize) -> (usize, usize) {
+    let before = &text[..offset.min(text.len())];
+    let line = before.matches('\n').count() + 1;
+    let col = before
+        .rsplit('\n')
+        .next()
+        .map(|l| l.chars().count() + 1)
+        .unwrap_or(1);
+    (line, col)
+}
+
+/// Every `*.toml` under the given files and folders, sorted.
+pub fn collect(paths: &[PathBuf]) -> Result<Vec<PathBuf>, RegressError> {
+    let mut out = Vec::new();
+    for p in paths {
+        if p.is_dir() {
+            let rd = std::fs::read_dir(p).map_err(|source| RegressError::Io {
+                path: p.display().to_string(),
+                source,
+            })?;
+            let mut v: Vec<PathBuf> = rd
+                .flatten()
+                .map(|e| e.path())
+                .filter(|f| f.extension().is_some_and(|x| x == "toml"))
+                .collect();
+            v.sort();
+            out.extend(v);
+        } else {
+            out.push(p.clone());
+        }
+    }
+    Ok(out)
+}
+
+/// The outcome of one scenario.
+#[derive(Clone, Debug)]
+pub struct Outcome {
+    pub scenario: Scenario,
+    pub record: RouteRecord,
+    pub failures: Vec<String>,
+    pub wall_s: f64,
+}
+
+/// Run one scenario with an agent from `make_agent`.
+pub fn run_scenario(
+    s: &Scenario,
+    root: &Path,
+    make_agent: &(dyn Fn() -> Box<dyn Agent> + Sync),
+    work: &Path,
+) -> Result<Outcome, RegressError> {
+    let wall = std::time::Instant::now();
+    let bad = |msg: String| RegressError::Bad {
+        path: s.path.display().to_string(),
+        msg,
+    };
+    let net_path = {
+        let p = PathBuf::from(&s.net);
+        if p.exists() || s.net.ends_with(".xml") || s.net.ends_with(".gz") {
+            p
+        } else {
+            root.join("sumo-nets").join(format!("{}.net.xml", s.net))
+        }
+    };
+    let route_file = if s.route.file.is_absolute() {
+        s.route.file.clone()
+    } else {
+        root.join(&s.route.file)
+    };
+    let mut routes = RouteFile::read(&route_file, Coords::Net).map_err(|e| bad(e.to_string()))?;
+    routes.routes.retain(|r| r.id == s.route.id);
+    if routes.routes.is_empty() {
+        return Err(bad(format!(
+            "[route] id \"{}\": no such route in {}",
+            s.route.id,
+            route_file.display()
+        )));
+    }
+    let mut cfg = BatchConfig::new(routes, net_path, work.to_path_buf());
+    cfg.episode.seed = s.seed;
+    cfg.episode.additional = s.additional.clone();
+    cfg.episode.traffic = s.traffic.as_ref().map(|t| TrafficConfig {
+        vehicles: t.vehicles,
+        pedestrians: t.pedestrians,
+    });
+    let specs: Vec<ScenarioSpec> = s
+        .events
+        .iter()
+        .filter_map(|e| EventKind::from_name(&e.kind).map(|k| ScenarioSpec::new(k, e.at_m)))
+        .collect();
+    cfg.events.pinned = BTreeMap::from([(s.route.id.clone(), specs)]);
+    let results = run_batch(&cfg, make_agent, &|_, _, _, _| {}).map_err(|e| RegressError::Run {
+        path: s.path.display().to_string(),
+        source: Box::new(e),
+    })?;
+    let record = results
+        .records
+        .into_iter()
+        .next()
+        .ok_or_else(|| bad("the route produced no record".into()))?;
+    let failures = s.check(&record);
+    Ok(Outcome {
+        scenario: s.clone(),
+        record,
+        failures,
+        wall_s: wall.elapsed().as_secs_f64(),
+    })
+}
+
+/// JUnit XML for a set of outcomes (one `<testcase>` per scenario).
+pub fn junit_xml(outcomes: &[Outcome]) -> String {
+    let esc = |s: &str| {
+        s.replace('&', "&amp;")
+            .replace('<', "&lt;")
+            .replace('>', "&gt;")
+            .replace('"', "&quot;")
+    };
+    let failed = outcomes.iter().filter(|o| !o.failures.is_empty()).count();
+    let total: f64 = outcomes.iter().map(|o| o.wall_s).sum();
+    let mut x = String::from("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
+    let _ = writeln!(
+        x,
+        "<testsuite name=\"tat-sumo regress\" tests=\"{}\" failures=\"{failed}\" errors=\"0\" time=\"{total:.3}\">",
+        outcomes.len()
+    );
+    for o in outcomes {
+        let r = &o.record;
+        let _ = writeln!(
+            x,
+            "  <testcase classname=\"{}\" name=\"{}\" time=\"{:.3}\">",
+            esc(&o.scenario.path.display().to_string()),
+            esc(&o.scenario.name),
+            o.wall_s
+        );
+        if !o.failures.is_empty() {
+            let _ = writeln!(
+                x,
+                "    <failure message=\"{}\">{}</failure>",
+                esc(&o.failures.join("; ")),
+                esc(&format!(
+                    "status {} DS {:.2} RC {:.2} IS {:.3}, game time {:.1} s",
+                    r.status.as_str(),
+                    r.scores.score_composed.0,
+                    r.scores.score_route.0,
+                    r.scores.score_penalty.0,
+                    r.meta.duration_game
+                ))
+            );
+        }
+        x.push_str("  </testcase>\n");
+    }
+    x.push_str("</testsuite>\n");
+    x
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn write(dir: &Path, name: &str, text: &str) -> PathBuf {
+        let p = dir.join(name);
+        std::fs::write(&p, text).unwrap();
+        p
+    }
+
+    const GOOD: &str = "name = \"x\"\nnet = \"town05\"\n[route]\nfile = \"routes/town05_short.xml\"\nid = \"0\"\n[expect]\nstatus = \"Completed\"\nred_light = 0\n";
+
+    #[test]
+    fn reads_a_scenario_and_rejects_unknown_keys_with_their_line() {
+        let d = tempfile::tempdir().unwrap();
+        let s = Scenario::read(&write(d.path(), "good.toml", GOOD)).unwrap();
+        assert_eq!(s.route.id, "0");
+        assert_eq!(s.expect.red_light, Some(0));
+        let bad = GOOD.replace("red_light = 0", "red_lights = 0");
+        let e = Scenario::read(&write(d.path(), "bad.toml", &bad))
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("bad.toml:8:") && e.contains("red_lights"), "{e}");
+        let broken = write(d.path(), "broken.toml", "name = \n");
+        let e = Scenario::read(&broken).unwrap_err().to_string();
+        assert!(e.contains("broken.toml:1:"), "{e}");
+        let ev = format!("{GOOD}[[event]]\nkind = \"meteor\"\nat_m = 3\n");
+        let e = Scenario::read(&write(d.path(), "ev.toml", &ev))
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.contains("meteor") && e.contains("pedestrian_crossing"),
+            "{e}"
+        );
+    }
+}
