@@ -16,7 +16,8 @@
 //! - [`control`]: Transfuser's PID waypoint controller; the kinematic bicycle model.
 //! - [`agent`]: the `Agent` trait, the route planner giving target points and commands.
 //! - [`sim`]: one episode, tick by tick: SUMO, world snapshot, agent, vehicle model.
-//! - [`eval`]: leaderboard 1.0 criteria, penalties, scores, results.json and summary.md.
+//! - [`eval`]: leaderboard 1.0 criteria, penalties, scores, results.json and summary.md;
+//!   the batch runner (jobs, resume, shards) and scenario regression.
 //! - [`plot`]: a PNG per route: the map, the route, the driven path, the infractions.
 //! - [`bench`]: measured speed beside the alternatives (`tat-sumo bench`).
 //! - [`cli`]: clap commands turning arguments into validated configs.

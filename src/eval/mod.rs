@@ -1,5 +1,6 @@
-//! Scoring routes with the CARLA leaderboard 1.0's metrics, as pure library code: no
-//! TraCI, no SUMO process. A runner builds a [`World`](crate::world::World) each tick
+//! Scoring routes with the CARLA leaderboard 1.0's metrics. The scoring parts are pure
+//! library code (no TraCI, no SUMO process; `sim` uses the criteria every tick); the
+//! batch runner and the regression runner on top drive episodes through `sim`. A runner builds a [`World`](crate::world::World) each tick
 //! and feeds it to [`RouteCriteria`]; when the route ends it turns the criteria into a
 //! [`RouteRecord`], adds it to [`Results`] (the leaderboard's checkpoint file,
 //! `results.json`) and writes [`summary_markdown`] beside it.
@@ -10,6 +11,8 @@
 //!   stop signs, outside route lanes, route deviation, blocked, timeout).
 //! - [`record`]: route and global records, per-km rates, results.json read/write/merge.
 //! - [`summary`]: summary.md for people.
+//! - [`batch`]: route sets with N SUMO instances in parallel, resume, shards.
+//! - [`regress`]: scenario files with expected outcomes, JUnit XML.
 //!
 //! Units: metres, seconds (simulation time unless named `duration_system`), m/s.
 //! Frame: the net's (ENU, metres); yaws are ENU radians.
