@@ -19,7 +19,7 @@
 //! - [`eval`]: leaderboard 1.0 criteria, penalties, scores, results.json and summary.md;
 //!   the batch runner (jobs, resume, shards) and scenario regression.
 //! - [`plot`]: a PNG per route: the map, the route, the driven path, the infractions.
-//! - [`bench`]: measured speed beside the alternatives (`tat-sumo bench`).
+//! - [`bench`](mod@bench): measured speed beside the alternatives (`tat-sumo bench`).
 //! - [`cli`]: clap commands turning arguments into validated configs.
 //!
 //! Terminology (SUMO's): an *edge* is a directed road, a *lane* one of its lanes
