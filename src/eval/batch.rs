@@ -96,7 +96,7 @@ pub struct EventsConfig {
 pub enum BatchError {
     #[error(transparent)]
     Net(#[from] crate::net::NetError),
-    #[error("{file}:{line}: {source}")]
+    #[error("{file}:{line}")]
     Plan {
         file: String,
         line: u32,
@@ -104,12 +104,12 @@ pub enum BatchError {
     },
     #[error(transparent)]
     Results(#[from] super::ResultsError),
-    #[error("writing {path}: {source}")]
+    #[error("writing {path}")]
     Io {
         path: String,
         source: std::io::Error,
     },
-    #[error("route {route}: {source}")]
+    #[error("route {route}")]
     Episode {
         route: String,
         source: crate::sim::EpisodeError,

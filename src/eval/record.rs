@@ -426,12 +426,12 @@ impl GlobalRecord {
 /// Reading or writing a results file failed.
 #[derive(Debug, thiserror::Error)]
 pub enum ResultsError {
-    #[error("{path}: {source}")]
+    #[error("{path}")]
     Io {
         path: PathBuf,
         source: std::io::Error,
     },
-    #[error("{path}: not JSON: {source}")]
+    #[error("{path}: not JSON")]
     Json {
         path: PathBuf,
         source: serde_json::Error,

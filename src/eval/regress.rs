@@ -116,7 +116,7 @@ pub enum RegressError {
     },
     #[error("{path}: {msg}")]
     Bad { path: String, msg: String },
-    #[error("{path}: {source}")]
+    #[error("{path}")]
     Run {
         path: String,
         source: Box<super::batch::BatchError>,

@@ -49,7 +49,7 @@ pub enum BuildError {
     #[error("{town}: sources not found: {} is missing", path.display())]
     MissingSources { town: String, path: PathBuf },
     /// The tool could not be started.
-    #[error("{town}: could not start {tool} ({}): {source}", path.display())]
+    #[error("{town}: could not start {tool} ({})", path.display())]
     Spawn {
         town: String,
         tool: String,
@@ -74,7 +74,7 @@ pub enum BuildError {
         what: String,
     },
     /// Reading or writing a file failed.
-    #[error("{town}: {}: {source}", path.display())]
+    #[error("{town}: {}", path.display())]
     Io {
         town: String,
         path: PathBuf,

@@ -112,7 +112,7 @@ pub struct EpisodeOutcome {
 /// What keeps an episode from starting at all (a crash mid-route is a record, not this).
 #[derive(Debug, thiserror::Error)]
 pub enum EpisodeError {
-    #[error("writing the episode's SUMO inputs in {dir}: {source}")]
+    #[error("writing the episode's SUMO inputs in {dir}")]
     Io { dir: String, source: std::io::Error },
     #[error(transparent)]
     Demand(#[from] crate::scenario::DemandError),

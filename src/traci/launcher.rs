@@ -197,7 +197,10 @@ impl Sumo {
                 );
             }
             match tokio::net::TcpStream::connect(("127.0.0.1", self.port)).await {
-                Ok(s) => return Ok(s),
+                // Another process may hold the port we picked (bind-then-release can
+                // race): a connection while our SUMO has already exited is not ours.
+                Ok(s) if self.child.try_wait()?.is_none() => return Ok(s),
+                Ok(_) => continue,
                 Err(_) if Instant::now() < deadline => {
                     tokio::time::sleep(Duration::from_millis(20)).await
                 }
