@@ -4,6 +4,13 @@ use clap::Parser;
 use std::process::ExitCode;
 
 fn main() -> ExitCode {
+    // A closed pipe (`tat-sumo ... | head`) ends the process quietly, as for C programs,
+    // instead of making println! panic.
+    #[cfg(unix)]
+    // SAFETY: sets the default disposition of one signal before any thread exists.
+    unsafe {
+        libc::signal(libc::SIGPIPE, libc::SIG_DFL);
+    }
     let cli = tat_sumo::cli::Cli::parse();
     tracing_subscriber::fmt()
         .with_env_filter(

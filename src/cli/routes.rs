@@ -49,6 +49,24 @@ pub enum RoutesCommand {
         #[arg(long)]
         carla_coords: bool,
     },
+    /// Place seeded scripted events on every route of a file, as `eval` does, print
+    /// them and (with --out) write them as a scenario file to pin or edit.
+    Events {
+        #[arg(long)]
+        routes: PathBuf,
+        /// A town name or a path (default: the `town` attribute of the first route).
+        #[arg(long)]
+        net: Option<String>,
+        /// The eval seed they are derived from.
+        #[arg(long, default_value_t = 0)]
+        seed: u64,
+        /// Events per km.
+        #[arg(long, default_value_t = 4.0)]
+        per_km: f64,
+        /// Write a `<scenarios>` file here.
+        #[arg(long)]
+        out: Option<PathBuf>,
+    },
 }
 
 pub fn run(args: RoutesArgs) -> anyhow::Result<ExitCode> {
@@ -118,6 +136,35 @@ pub fn run(args: RoutesArgs) -> anyhow::Result<ExitCode> {
             } else {
                 ExitCode::from(1)
             })
+        }
+        RoutesCommand::Events {
+            routes,
+            net,
+            seed,
+            per_km,
+            out,
+        } => {
+            let (_, net_model, file) = load(&routes, net.as_deref(), false)?;
+            let mut map = crate::scenario::events::ScenarioMap::new();
+            for (pos, spec) in file.routes.iter().enumerate() {
+                let plan = plan_route(&net_model, spec, &PlanOptions::default())?;
+                let seed = crate::eval::batch::event_seed(seed, pos);
+                let events = crate::scenario::events::place_events(&net_model, &plan, seed, per_km);
+                for e in &events {
+                    println!(
+                        "route {:>4}  {:<22} at {:>7.1} m",
+                        spec.id,
+                        e.kind.name(),
+                        e.trigger_s
+                    );
+                }
+                map.insert(spec.id.clone(), events);
+            }
+            if let Some(out) = out {
+                std::fs::write(&out, crate::scenario::events::scenarios_xml(&map))
+                    .with_context(|| format!("writing {}", out.display()))?;
+            }
+            Ok(ExitCode::SUCCESS)
         }
     }
 }

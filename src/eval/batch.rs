@@ -118,6 +118,11 @@ pub enum BatchError {
     NoRoutes(Vec<String>),
 }
 
+/// The seed of the scripted events placed on the route at `position` of a run with `seed`.
+pub fn event_seed(seed: u64, position: usize) -> u64 {
+    seed ^ ((position as u64) << 8)
+}
+
 /// Called with each finished route (for progress output and pictures).
 pub type OnRoute<'a> = dyn Fn(&RouteRecord, &EpisodeOutcome, &PlannedRoute, &Net) + Sync + 'a;
 
@@ -211,7 +216,7 @@ pub fn run_batch(
                         None => place_events(
                             net,
                             plan,
-                            cfg.episode.seed ^ (*pos as u64) << 8,
+                            event_seed(cfg.episode.seed, *pos),
                             cfg.events.per_km,
                         ),
                     };
