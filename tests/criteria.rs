@@ -130,6 +130,29 @@ fn drive(
     r.records[0].clone()
 }
 
+/// A SUMO additional file in `dir` giving every light of `net` an all-red program
+/// (the last program loaded for a light is the one that runs).
+fn all_red(net: &Net, dir: &std::path::Path) -> std::path::PathBuf {
+    let mut xml = String::from("<additional>\n");
+    for t in net.traffic_lights() {
+        let n = t
+            .programs
+            .first()
+            .and_then(|p| p.phases.first())
+            .map(|ph| ph.state.len())
+            .unwrap_or(0);
+        xml.push_str(&format!(
+            "  <tlLogic id=\"{}\" type=\"static\" programID=\"allred\" offset=\"0\">\n    <phase duration=\"1000\" state=\"{}\"/>\n  </tlLogic>\n",
+            t.id,
+            "r".repeat(n)
+        ));
+    }
+    xml.push_str("</additional>\n");
+    let path = dir.join("red.add.xml");
+    std::fs::write(&path, xml).unwrap();
+    path
+}
+
 fn counts(r: &RouteRecord) -> Vec<(&'static str, usize)> {
     InfractionKind::ALL
         .iter()
@@ -189,13 +212,12 @@ fn driving_into_a_parked_car_is_one_vehicle_collision() {
 #[test]
 fn driving_into_a_pedestrian_is_one_pedestrian_collision() {
     let (path, _) = town("town05");
-    let (spec, plan) = town05_route(|_, p| p.length.0 > 150.0);
+    let (spec, _) = town05_route(|_, p| p.length.0 > 150.0);
     let mut pinned = std::collections::BTreeMap::new();
     pinned.insert(
         spec.id.clone(),
         vec![ScenarioSpec::new(EventKind::PedestrianCrossing, 20.0)],
     );
-    let _ = plan;
     let r = drive(&path, spec, Blind::new(6.0), |c| c.events.pinned = pinned);
     assert_eq!(
         r.count(InfractionKind::CollisionPedestrian),
@@ -210,7 +232,7 @@ fn running_a_red_light_is_one_red_light_infraction() {
     let (path, net) = town("town05");
     // A route through one signalised junction; every light of the town pinned red by an
     // additional tlLogic program (the last program loaded runs).
-    let (spec, plan) = town05_route(|net, p| {
+    let (spec, _) = town05_route(|net, p| {
         let lit: std::collections::BTreeSet<_> = p
             .steps
             .iter()
@@ -224,23 +246,7 @@ fn running_a_red_light_is_one_red_light_infraction() {
         lit.len() == 1
     });
     let dir = tempfile::tempdir().unwrap();
-    let add = dir.path().join("red.add.xml");
-    let mut xml = String::from("<additional>\n");
-    for t in net.traffic_lights() {
-        let n = t
-            .programs
-            .first()
-            .map(|p| p.phases.first().map(|ph| ph.state.len()).unwrap_or(0))
-            .unwrap_or(0);
-        xml.push_str(&format!(
-            "  <tlLogic id=\"{}\" type=\"static\" programID=\"allred\" offset=\"0\">\n    <phase duration=\"1000\" state=\"{}\"/>\n  </tlLogic>\n",
-            t.id,
-            "r".repeat(n)
-        ));
-    }
-    xml.push_str("</additional>\n");
-    std::fs::write(&add, xml).unwrap();
-    let _ = plan;
+    let add = all_red(&net, dir.path());
     let r = drive(&path, spec, Blind::new(6.0), |c| {
         c.episode.additional.push(add.clone())
     });
@@ -396,23 +402,7 @@ fn regress_fails_a_scenario_for_an_agent_that_ignores_lights() {
     let dir = tempfile::tempdir().unwrap();
     // All lights red, so a driver that ignores them must run one.
     let (_, net) = town("town05");
-    let add = dir.path().join("red.add.xml");
-    let mut xml = String::from("<additional>\n");
-    for t in net.traffic_lights() {
-        let n = t
-            .programs
-            .first()
-            .and_then(|p| p.phases.first())
-            .map(|ph| ph.state.len())
-            .unwrap_or(0);
-        xml.push_str(&format!(
-            "  <tlLogic id=\"{}\" type=\"static\" programID=\"allred\" offset=\"0\">\n    <phase duration=\"1000\" state=\"{}\"/>\n  </tlLogic>\n",
-            t.id,
-            "r".repeat(n)
-        ));
-    }
-    xml.push_str("</additional>\n");
-    std::fs::write(&add, xml).unwrap();
+    let add = all_red(&net, dir.path());
     let mut s = s;
     s.additional.push(add);
     let blind = || Box::new(Blind::new(6.0)) as Box<dyn Agent>;

@@ -4,7 +4,6 @@
 use crate::util::root;
 use tat_sumo::agent::{Agent, AgentError, AgentInput, AgentOutput, RouteContext, Sensors};
 use tat_sumo::control::Control;
-use tat_sumo::geom::Point2;
 use tat_sumo::net::Net;
 use tat_sumo::scenario::{plan_route, Coords, PlanOptions, RouteFile};
 use tat_sumo::sim::{run_episode, EgoSpec, EpisodeConfig};
@@ -135,7 +134,6 @@ async fn standing_still_is_blocked_after_180_s() {
     assert!((180.0..181.5).contains(&t), "blocked at {t} s");
     // It never moved.
     assert!(out.driven.iter().all(|p| (p - out.driven[0]).norm() < 1e-9));
-    let _ = Point2::origin();
 }
 
 /// Stands still, and on route "0" kills its SUMO (found by the work directory in its
