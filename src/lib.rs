@@ -13,12 +13,15 @@
 //!   lane-level routing; building the shipped towns.
 //! - [`scenario`]: route files (leaderboard XML), route generation, traffic demand.
 //! - [`world`]: one tick's snapshot (ego, actors as boxes, light states).
+//! - [`sensors`]: the static 3-D scene of a net, ray-cast LiDAR and its BEV
+//!   histogram, the front camera, a top-down view for people.
 //! - [`control`]: Transfuser's PID waypoint controller; the kinematic bicycle model.
 //! - [`agent`]: the `Agent` trait, the route planner giving target points and commands.
 //! - [`sim`]: one episode, tick by tick: SUMO, world snapshot, agent, vehicle model.
 //! - [`eval`]: leaderboard 1.0 criteria, penalties, scores, results.json and summary.md;
 //!   the batch runner (jobs, resume, shards) and scenario regression.
 //! - [`plot`]: a PNG per route: the map, the route, the driven path, the infractions.
+//! - [`record`]: recordings of a run for people (camera, BEV, top-down PNGs and a GIF).
 //! - [`bench`](mod@bench): measured speed beside the alternatives (`tat-sumo bench`).
 //! - [`cli`]: clap commands turning arguments into validated configs.
 //!
@@ -36,7 +39,9 @@ pub mod geom;
 pub mod net;
 pub mod plot;
 pub mod provision;
+pub mod record;
 pub mod scenario;
+pub mod sensors;
 pub mod sim;
 pub mod traci;
 pub mod units;

@@ -22,7 +22,7 @@ use crate::world::World;
 use route_planner::{PlanPoint, RoadOption};
 
 /// What an agent needs synthesised for it each tick.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub struct Sensors {
     /// Sees the whole [`World`] (actors, light states) and the dense route.
     pub privileged: bool,
@@ -30,6 +30,22 @@ pub struct Sensors {
     pub lidar: bool,
     /// The front RGB camera.
     pub camera: bool,
+}
+
+impl Sensors {
+    /// Both what `self` and `other` ask for.
+    pub fn union(self, other: Sensors) -> Sensors {
+        Sensors {
+            privileged: self.privileged || other.privileged,
+            lidar: self.lidar || other.lidar,
+            camera: self.camera || other.camera,
+        }
+    }
+
+    /// Whether any synthesised sensor (LiDAR or camera) is asked for.
+    pub fn any_rendered(self) -> bool {
+        self.lidar || self.camera
+    }
 }
 
 /// What an agent is told when a route starts.
@@ -57,6 +73,9 @@ pub struct AgentInput<'a> {
     /// look beyond the ego's own state.
     pub world: &'a World,
     pub route: RouteContext<'a>,
+    /// The synthesised sensors this tick, when the agent asked for any
+    /// ([`Sensors::lidar`], [`Sensors::camera`]).
+    pub observation: Option<&'a crate::sensors::Observation>,
 }
 
 /// One tick's output.

@@ -2,15 +2,19 @@
 
 use super::net::resolve_net;
 use crate::agent::Agent;
-use crate::eval::batch::{run_batch, BatchConfig, Shard};
+use crate::eval::batch::{run_batch, run_batch_observed, BatchConfig, Shard};
 use crate::eval::{merge, summary_markdown, Results};
 use crate::net::{Net, NetInfo};
+use crate::record::{RecordConfig, Recorder};
 use crate::scenario::{Coords, RouteFile};
+use crate::sensors::{SceneConfig, Sensing, SensorRig};
 use crate::sim::TrafficConfig;
+use crate::sim::{NoObserver, TickObserver};
 use anyhow::{bail, Context};
 use clap::Args;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
+use std::sync::{Arc, Mutex};
 
 /// Arguments shared by `run` and `eval`.
 #[derive(Debug, Args)]
@@ -57,6 +61,9 @@ pub struct RunArgs {
     /// Watch it in sumo-gui.
     #[arg(long)]
     pub gui: bool,
+    /// Record the drive into DIR: camera, BEV and top-down PNGs per tick and `run.gif`.
+    #[arg(long, value_name = "DIR")]
+    pub record: Option<PathBuf>,
     #[command(flatten)]
     pub drive: DriveArgs,
 }
@@ -252,10 +259,44 @@ pub fn run(args: RunArgs) -> anyhow::Result<ExitCode> {
     );
     let agent = args.drive.agent.clone();
     let make = move || make_agent(&agent).expect("checked above");
-    let results = run_batch(&cfg, &make, &|rec, ep, plan, net| {
+    if args.record.is_some() {
+        eprintln!(
+            "building the scene of {} for the recording ...",
+            cfg.net_path.display()
+        );
+        cfg.episode.sensing = Some(Arc::new(Sensing::new(
+            &net,
+            &SceneConfig::default(),
+            SensorRig::default(),
+        )));
+    }
+    let record_errors = Arc::new(Mutex::new(Vec::new()));
+    let make_observer = |_: usize, _: &crate::scenario::RouteSpec| -> Box<dyn TickObserver> {
+        match (&args.record, &cfg.episode.sensing) {
+            (Some(dir), Some(sensing)) => Box::new(
+                Recorder::new(dir, sensing.clone(), RecordConfig::default())
+                    .with_error_sink(record_errors.clone()),
+            ),
+            _ => Box::new(NoObserver),
+        }
+    };
+    let results = run_batch_observed(&cfg, &make, &make_observer, &|rec, ep, plan, net| {
         report_route(&out, rec, ep, plan, net)
     })?;
     println!("results: {}", out.join("results.json").display());
+    if let Some(dir) = &args.record {
+        if let Some(e) = record_errors
+            .lock()
+            .unwrap_or_else(|p| p.into_inner())
+            .first()
+        {
+            bail!("the recording stopped: {e}");
+        }
+        println!(
+            "recording: {} (run.gif, camera/, bev/, topdown/)",
+            dir.display()
+        );
+    }
     Ok(if results.records.is_empty() {
         ExitCode::from(1)
     } else {

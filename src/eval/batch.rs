@@ -9,8 +9,9 @@ use super::{summary_markdown, Results, RouteRecord};
 use crate::agent::Agent;
 use crate::net::Net;
 use crate::scenario::events::{place_events, ScenarioMap};
+use crate::scenario::RouteSpec;
 use crate::scenario::{plan_route, PlanError, PlanOptions, PlannedRoute, RouteFile};
-use crate::sim::{run_episode, EpisodeConfig, EpisodeOutcome};
+use crate::sim::{run_episode_observed, EpisodeConfig, EpisodeOutcome, NoObserver, TickObserver};
 use std::collections::VecDeque;
 use std::path::{Path, PathBuf};
 use std::sync::{mpsc, Arc, Mutex};
@@ -126,13 +127,37 @@ pub fn event_seed(seed: u64, position: usize) -> u64 {
 /// Called with each finished route (for progress output and pictures).
 pub type OnRoute<'a> = dyn Fn(&RouteRecord, &EpisodeOutcome, &PlannedRoute, &Net) + Sync + 'a;
 
+/// Makes the observer of the route at a position of the file.
+pub type MakeObserver<'a> = dyn Fn(usize, &RouteSpec) -> Box<dyn TickObserver> + Sync + 'a;
+
 /// Run the batch; returns the results as written to `out_dir/results.json`.
 pub fn run_batch(
     cfg: &BatchConfig,
     make_agent: &(dyn Fn() -> Box<dyn Agent> + Sync),
     on_route: &OnRoute<'_>,
 ) -> Result<Results, BatchError> {
+    run_batch_observed(cfg, make_agent, &|_, _| Box::new(NoObserver), on_route)
+}
+
+/// [`run_batch`] with an observer per route (recordings, the training-data log).
+pub fn run_batch_observed(
+    cfg: &BatchConfig,
+    make_agent: &(dyn Fn() -> Box<dyn Agent> + Sync),
+    make_observer: &MakeObserver<'_>,
+    on_route: &OnRoute<'_>,
+) -> Result<Results, BatchError> {
     let net = Net::from_file(&cfg.net_path)?;
+    // Agents that see sensors share one scene of the net.
+    let mut episode = cfg.episode.clone();
+    if episode.sensing.is_none() && make_agent().sensors().any_rendered() {
+        tracing::info!(net = %cfg.net_path.display(), "building the net's scene for the sensors");
+        episode.sensing = Some(Arc::new(crate::sensors::Sensing::new(
+            &net,
+            &Default::default(),
+            Default::default(),
+        )));
+    }
+    let episode = &episode;
     let file_name = cfg
         .routes
         .path
@@ -209,19 +234,20 @@ pub fn run_batch(
                     };
                     let (pos, spec, plan) = &planned[k];
                     let mut agent = make_agent();
-                    let mut ep = cfg.episode.clone();
-                    ep.work_dir = cfg.episode.work_dir.join(format!("route_{pos}"));
+                    let mut ep = episode.clone();
+                    ep.work_dir = episode.work_dir.join(format!("route_{pos}"));
+                    let mut observer = make_observer(*pos, spec);
                     let events = match cfg.events.pinned.get(&spec.id) {
                         Some(pinned) => pinned.clone(),
                         None => place_events(
                             net,
                             plan,
-                            event_seed(cfg.episode.seed, *pos),
+                            event_seed(episode.seed, *pos),
                             cfg.events.per_km,
                         ),
                     };
                     let out = rt
-                        .block_on(run_episode(
+                        .block_on(run_episode_observed(
                             net,
                             spec,
                             plan,
@@ -229,6 +255,7 @@ pub fn run_batch(
                             &ep,
                             *pos,
                             &events,
+                            observer.as_mut(),
                         ))
                         .map(|o| (k, o))
                         .map_err(|source| BatchError::Episode {

@@ -1,5 +1,6 @@
 //! One route driven by one agent in a fresh SUMO.
 
+use super::observer::{sensor_seed, NoObserver, TickObserver, TickView};
 use super::snapshot::{world_from_subscriptions, CONTEXT_VARS_PERSON, CONTEXT_VARS_VEHICLE};
 use crate::agent::route_planner::{sparse_plan, RoutePlanner};
 use crate::agent::{Agent, AgentInput, RouteContext};
@@ -9,6 +10,7 @@ use crate::geom::{Point2, Pose2};
 use crate::net::Net;
 use crate::scenario::events::{EventRunner, ScenarioSpec};
 use crate::scenario::{demand_xml, DemandConfig, DemandEdges, PlannedRoute, RouteSpec};
+use crate::sensors::Sensing;
 use crate::traci::constants::TL_RED_YELLOW_GREEN_STATE;
 use crate::traci::subscription::{subscribe, subscribe_context, Domain};
 use crate::traci::vehicle::{self, AddVehicle, KeepRoute, MoveToXY};
@@ -16,6 +18,7 @@ use crate::traci::{route, trafficlight, Sumo, SumoConfig, TraciError};
 use crate::units::{Meters, Seconds};
 use crate::world::Ego;
 use std::path::PathBuf;
+use std::sync::Arc;
 use std::time::Instant;
 
 /// SUMO step, seconds (20 Hz, as the leaderboard).
@@ -79,6 +82,9 @@ pub struct EpisodeConfig {
     /// Log a progress line (game time, route completion, speed) every this many
     /// seconds of game time; `None` for none.
     pub progress_every_s: Option<f64>,
+    /// The net's scene and sensor rig, shared between episodes; built for the episode
+    /// when an agent or observer needs sensors and none is given.
+    pub sensing: Option<Arc<Sensing>>,
 }
 
 impl EpisodeConfig {
@@ -94,6 +100,7 @@ impl EpisodeConfig {
             extra_routes: Vec::new(),
             additional: Vec::new(),
             progress_every_s: None,
+            sensing: None,
         }
     }
 }
@@ -120,6 +127,11 @@ pub enum EpisodeError {
     Events(#[from] crate::scenario::events::PlaceError),
 }
 
+/// The seed of route `index`'s demand and sensors in a run seeded `seed`.
+pub fn route_seed(seed: u64, index: usize) -> u64 {
+    seed.wrapping_mul(1_000_003).wrapping_add(index as u64)
+}
+
 /// Drive `plan` (route `spec`, record `index`) with `agent`, with the scripted `events`.
 ///
 /// A SUMO that fails to start or dies mid-route gives a record with status
@@ -133,6 +145,21 @@ pub async fn run_episode(
     index: usize,
     events: &[ScenarioSpec],
 ) -> Result<EpisodeOutcome, EpisodeError> {
+    run_episode_observed(net, spec, plan, agent, cfg, index, events, &mut NoObserver).await
+}
+
+/// [`run_episode`] with an observer that sees every tick.
+#[allow(clippy::too_many_arguments)]
+pub async fn run_episode_observed(
+    net: &Net,
+    spec: &RouteSpec,
+    plan: &PlannedRoute,
+    agent: &mut dyn Agent,
+    cfg: &EpisodeConfig,
+    index: usize,
+    events: &[ScenarioSpec],
+    observer: &mut dyn TickObserver,
+) -> Result<EpisodeOutcome, EpisodeError> {
     let wall = Instant::now();
     let mut runner = EventRunner::new(net, plan, events)?;
     let io = |source| EpisodeError::Io {
@@ -140,7 +167,7 @@ pub async fn run_episode(
         source,
     };
     std::fs::create_dir_all(&cfg.work_dir).map_err(io)?;
-    let route_seed = cfg.seed.wrapping_mul(1_000_003).wrapping_add(index as u64);
+    let route_seed = route_seed(cfg.seed, index);
     let mut sumo_cfg = SumoConfig::new(&cfg.net_path);
     sumo_cfg.seed = cfg.seed;
     sumo_cfg.gui = cfg.gui;
@@ -209,6 +236,23 @@ pub async fn run_episode(
     let mut criteria = RouteCriteria::new(net, plan);
     let mut driven = Vec::new();
     let mut agent_errors = 0;
+    let sensing = match &cfg.sensing {
+        Some(s) => Some(s.clone()),
+        None if agent.sensors().any_rendered() || observer.wants(0).any_rendered() => {
+            tracing::info!(net = %cfg.net_path.display(), "building the net's scene for the sensors");
+            Some(Arc::new(Sensing::new(
+                net,
+                &Default::default(),
+                Default::default(),
+            )))
+        }
+        None => None,
+    };
+    let mut watch = Watch {
+        observer,
+        sensing: sensing.as_deref(),
+        route_seed,
+    };
     let failure = drive(
         net,
         plan,
@@ -219,6 +263,7 @@ pub async fn run_episode(
         &mut runner,
         &mut driven,
         &mut agent_errors,
+        &mut watch,
     )
     .await;
     let record = criteria.clone().finish(FinishInfo {
@@ -230,12 +275,20 @@ pub async fn run_episode(
     if let Some(f) = failure {
         tracing::warn!(route = %spec.id, status = f.as_str(), "route ended by a failure");
     }
+    watch.observer.on_finish(&record);
     Ok(EpisodeOutcome {
         infractions: criteria.infractions().to_vec(),
         record,
         driven,
         agent_errors,
     })
+}
+
+/// The observer and what it needs to have sensors synthesised.
+struct Watch<'a> {
+    observer: &'a mut dyn TickObserver,
+    sensing: Option<&'a Sensing>,
+    route_seed: u64,
 }
 
 /// The tick loop; returns the failure that ended it, if any.
@@ -250,6 +303,7 @@ async fn drive(
     events: &mut EventRunner,
     driven: &mut Vec<Point2>,
     agent_errors: &mut usize,
+    watch: &mut Watch<'_>,
 ) -> Option<RouteStatus> {
     let crashed = |e: TraciError, sumo: Option<&mut Sumo>| {
         let tail = sumo.map(|s| s.output_tail()).unwrap_or_default();
@@ -372,7 +426,7 @@ async fn drive(
     let mut time = 2.0 * STEP_LENGTH_S;
     let mut progress = 0usize;
     let max_ticks = ((criteria.timeout().0 + 10.0) / STEP_LENGTH_S) as usize;
-    for _tick in 0..max_ticks {
+    for tick in 0..max_ticks as u64 {
         let ego = Ego {
             pose: state.pose,
             speed: state.speed,
@@ -424,6 +478,12 @@ async fn drive(
             return None;
         }
         let (target, command) = planner.run_step_ego(&state.pose);
+        let want = agent.sensors().union(watch.observer.wants(tick));
+        let seed = sensor_seed(watch.route_seed, tick);
+        let observation = match watch.sensing {
+            Some(s) if want.any_rendered() => Some(s.observe(&world, want, seed)),
+            _ => None,
+        };
         let input = AgentInput {
             time,
             speed: state.speed,
@@ -431,15 +491,29 @@ async fn drive(
             command,
             world: &world,
             route: route_ctx,
+            observation: observation.as_ref(),
         };
-        let control = match agent.run_step(&input) {
-            Ok(out) => out.control,
+        let output = match agent.run_step(&input) {
+            Ok(out) => Some(out),
             Err(e) => {
                 *agent_errors += 1;
                 tracing::warn!(error = %e, "agent failed; braking");
-                Control::STOP
+                None
             }
         };
+        let control = output.as_ref().map_or(Control::STOP, |o| o.control);
+        watch.observer.on_tick(&TickView {
+            tick,
+            world: &world,
+            target,
+            command,
+            control,
+            output: output.as_ref(),
+            observation: observation.as_ref(),
+            plan,
+            progress,
+            sensor_seed: seed,
+        });
         bicycle.step(&mut state, &control, Seconds(STEP_LENGTH_S));
         progress = route_progress(plan, progress, state.pose.position());
         let mut b = c.batch();

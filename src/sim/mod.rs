@@ -7,9 +7,12 @@
 //! vehicle model → queue the ego's placement (and scripted events) → step.
 
 mod episode;
+mod observer;
 mod snapshot;
 
 pub use episode::{
-    run_episode, EgoSpec, EpisodeConfig, EpisodeError, EpisodeOutcome, TrafficConfig,
+    route_seed, run_episode, run_episode_observed, EgoSpec, EpisodeConfig, EpisodeError,
+    EpisodeOutcome, TrafficConfig,
 };
+pub use observer::{sensor_seed, NoObserver, TickObserver, TickView};
 pub use snapshot::{world_from_subscriptions, CONTEXT_VARS_PERSON, CONTEXT_VARS_VEHICLE};

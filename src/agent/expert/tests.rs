@@ -146,6 +146,7 @@ fn drive_from(
             command: RoadOption::LaneFollow,
             world: &world,
             route: ctx,
+            observation: None,
         };
         let out = agent.run_step(&input).expect("expert step");
         let d = agent.last_decision().expect("a decision").clone();
@@ -726,6 +727,7 @@ fn rejoins_the_route_from_an_offset_start_and_never_goes_back() {
             command: RoadOption::LaneFollow,
             world: &world,
             route: ctx,
+            observation: None,
         };
         agent.run_step(&input).unwrap();
         agent.last_decision().unwrap().s
@@ -820,6 +822,7 @@ fn errors_without_a_route_and_on_bad_input() {
         command: RoadOption::LaneFollow,
         world: &world,
         route: ctx,
+        observation: None,
     };
     assert!(agent.run_step(&input(0.0)).is_err());
     agent.reset(&ctx);

@@ -1,0 +1,214 @@
+//! Sensors: what a neural agent sees, synthesised from the net and the tick's world.
+//!
+//! - [`scene`]: the static 3-D scene built once per net — the classified
+//!   [`ground`](mod@ground) (road, markings, raised sidewalks with curbs, terrain)
+//!   and upright [`cuboid`]s (buildings filling the blocks, poles, signal heads and
+//!   stop signs at controlled stop lines).
+//! - [`lidar`]: the leaderboard's ray-cast LiDAR (64 channels, +10° to −30°, 85 m)
+//!   against the scene and the actors' boxes; [`bev`]: its 2 × 256 × 256 histogram.
+//! - [`camera`]: a pinhole front camera (z-buffered triangle rasteriser, RGB, depth
+//!   and semantic images from one raster).
+//! - [`topdown`]: a map view for people (not an agent input).
+//!
+//! Every output is a pure function of (scene, world, rig, seed): the same inputs give
+//! the same bytes, which is what lets a dataset store worlds and re-render sensors.
+//!
+//! Frames: the scene and the world are in the net's frame (metres, ENU, z up, ground
+//! at z = 0). Sensor mounts and outputs are in the **ego frame** (x forward, y left,
+//! z up, origin at the ego's centre on the ground) or, for LiDAR points, the sensor's
+//! own frame (the ego frame shifted to the mount).
+
+pub mod bev;
+pub mod camera;
+pub mod cuboid;
+pub mod ground;
+pub mod lidar;
+pub mod scene;
+pub mod topdown;
+
+pub use bev::{Bev, BevConfig};
+pub use camera::{CameraConfig, CameraFrame};
+pub use cuboid::Cuboid;
+pub use ground::GroundMap;
+pub use lidar::{LidarConfig, PointCloud, Sweep};
+pub use scene::{Scene, SceneConfig};
+
+use crate::agent::Sensors;
+use crate::world::World;
+use serde::{Deserialize, Serialize};
+
+/// An RGB colour.
+pub type Rgb = [u8; 3];
+
+/// Semantic class of a surface or solid (the semantic image's values).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+#[repr(u8)]
+pub enum Class {
+    Sky = 0,
+    Terrain = 1,
+    Road = 2,
+    Marking = 3,
+    Sidewalk = 4,
+    Curb = 5,
+    Building = 6,
+    Pole = 7,
+    SignalHead = 8,
+    TrafficSign = 9,
+    Vehicle = 10,
+    Bicycle = 11,
+    Pedestrian = 12,
+}
+
+impl Class {
+    pub const ALL: [Class; 13] = [
+        Class::Sky,
+        Class::Terrain,
+        Class::Road,
+        Class::Marking,
+        Class::Sidewalk,
+        Class::Curb,
+        Class::Building,
+        Class::Pole,
+        Class::SignalHead,
+        Class::TrafficSign,
+        Class::Vehicle,
+        Class::Bicycle,
+        Class::Pedestrian,
+    ];
+
+    /// The class with this value; terrain for unknown values.
+    pub fn from_u8(v: u8) -> Class {
+        Class::ALL
+            .get(v as usize)
+            .copied()
+            .unwrap_or(Class::Terrain)
+    }
+
+    /// The colour a surface of this class has in the camera (actors vary theirs).
+    pub fn color(self) -> Rgb {
+        match self {
+            Class::Sky => [135, 180, 235],
+            Class::Terrain => [96, 130, 72],
+            Class::Road => [72, 72, 76],
+            Class::Marking => [230, 230, 220],
+            Class::Sidewalk => [160, 156, 150],
+            Class::Curb => [190, 188, 180],
+            Class::Building => [170, 140, 120],
+            Class::Pole => [90, 90, 95],
+            Class::SignalHead => [30, 30, 30],
+            Class::TrafficSign => [200, 30, 30],
+            Class::Vehicle => [40, 80, 160],
+            Class::Bicycle => [200, 160, 40],
+            Class::Pedestrian => [220, 120, 60],
+        }
+    }
+}
+
+/// The whole sensor rig (Transfuser's `sensors()`): one config object per sensor, with
+/// the paper's values as defaults.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct SensorRig {
+    pub lidar: LidarConfig,
+    pub bev: BevConfig,
+    pub camera: CameraConfig,
+}
+
+/// What the sensors need that does not change from tick to tick: a net's scene and
+/// the rig. Built once per net and shared by every episode on it.
+#[derive(Debug)]
+pub struct Sensing {
+    pub scene: Scene,
+    pub rig: SensorRig,
+}
+
+impl Sensing {
+    /// Build the scene of `net`.
+    pub fn new(net: &crate::net::Net, scene: &SceneConfig, rig: SensorRig) -> Sensing {
+        Sensing {
+            scene: Scene::build(net, scene),
+            rig,
+        }
+    }
+
+    /// [`observe`] with this scene and rig.
+    pub fn observe(&self, world: &World, want: Sensors, seed: u64) -> Observation {
+        observe(&self.scene, world, &self.rig, want, seed)
+    }
+}
+
+/// One tick's synthesised sensor data.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Observation {
+    pub bev: Option<Bev>,
+    pub camera: Option<CameraFrame>,
+}
+
+impl Observation {
+    /// A 64-bit FNV-1a digest of the tensors' bytes (BEV f32s, camera RGB), to check
+    /// that a re-rendered frame is the same as the recorded one.
+    pub fn digest(&self) -> u64 {
+        let mut h = Fnv1a::new();
+        if let Some(b) = &self.bev {
+            for v in &b.data {
+                h.write(&v.to_le_bytes());
+            }
+        }
+        if let Some(c) = &self.camera {
+            h.write(&c.rgb);
+        }
+        h.finish()
+    }
+}
+
+/// Synthesise what `want` asks for. `seed` drives the LiDAR's optional noise (mix in
+/// the tick so frames differ).
+pub fn observe(
+    scene: &Scene,
+    world: &World,
+    rig: &SensorRig,
+    want: Sensors,
+    seed: u64,
+) -> Observation {
+    let bev = want.lidar.then(|| {
+        let cloud = lidar::cast(scene, world, &rig.lidar, Sweep::Half, seed);
+        Bev::from_points(&cloud, &rig.bev)
+    });
+    let camera = want
+        .camera
+        .then(|| camera::render(scene, world, &rig.camera));
+    Observation { bev, camera }
+}
+
+/// FNV-1a, 64 bit: a stable hash for digests and for seeding colours from ids (std's
+/// hasher may change between releases).
+#[derive(Clone, Copy, Debug)]
+pub struct Fnv1a(u64);
+
+impl Fnv1a {
+    pub fn new() -> Self {
+        Fnv1a(0xcbf2_9ce4_8422_2325)
+    }
+    pub fn write(&mut self, bytes: &[u8]) {
+        for &b in bytes {
+            self.0 ^= b as u64;
+            self.0 = self.0.wrapping_mul(0x0000_0100_0000_01b3);
+        }
+    }
+    pub fn finish(&self) -> u64 {
+        self.0
+    }
+    /// The hash of one string.
+    pub fn of(s: &str) -> u64 {
+        let mut h = Fnv1a::new();
+        h.write(s.as_bytes());
+        h.finish()
+    }
+}
+
+impl Default for Fnv1a {
+    fn default() -> Self {
+        Self::new()
+    }
+}

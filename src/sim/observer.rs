@@ -1,0 +1,59 @@
+//! Watching an episode tick by tick: recordings and the training-data log plug in
+//! here without the episode knowing about either.
+
+use crate::agent::route_planner::RoadOption;
+use crate::agent::{AgentOutput, Sensors};
+use crate::control::Control;
+use crate::eval::RouteRecord;
+use crate::geom::Point2;
+use crate::scenario::PlannedRoute;
+use crate::sensors::Observation;
+use crate::world::World;
+
+/// One tick as an observer sees it, after the agent decided.
+#[derive(Clone, Copy)]
+pub struct TickView<'a> {
+    /// Ticks since the ego started driving (0-based; 20 per second).
+    pub tick: u64,
+    pub world: &'a World,
+    /// The route planner's target point (ego frame) and command.
+    pub target: Point2,
+    pub command: RoadOption,
+    /// The control applied (a stop when the agent failed).
+    pub control: Control,
+    /// What the agent returned; `None` when it failed this tick.
+    pub output: Option<&'a AgentOutput>,
+    /// The sensors synthesised this tick (for the agent or the observer).
+    pub observation: Option<&'a Observation>,
+    pub plan: &'a PlannedRoute,
+    /// Index of the dense route point the ego has reached.
+    pub progress: usize,
+    /// The seed the tick's sensors were synthesised with.
+    pub sensor_seed: u64,
+}
+
+/// Something that watches an episode.
+pub trait TickObserver: Send {
+    /// The sensors to synthesise at `tick` for the observer, beyond what the agent
+    /// asks for.
+    fn wants(&self, _tick: u64) -> Sensors {
+        Sensors::default()
+    }
+    fn on_tick(&mut self, view: &TickView<'_>);
+    /// The route is over (its record is final).
+    fn on_finish(&mut self, _record: &RouteRecord) {}
+}
+
+/// Watches nothing.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct NoObserver;
+
+impl TickObserver for NoObserver {
+    fn on_tick(&mut self, _view: &TickView<'_>) {}
+}
+
+/// The seed of the sensors at `tick` of an episode whose routes are seeded by
+/// `route_seed` (the LiDAR's optional noise differs from tick to tick).
+pub fn sensor_seed(route_seed: u64, tick: u64) -> u64 {
+    route_seed ^ tick.wrapping_mul(0x9e37_79b9_7f4a_7c15)
+}
