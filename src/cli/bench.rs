@@ -1,6 +1,7 @@
 //! `tat-sumo bench …`: run a benchmark and print its table (or JSON).
 
 use super::net::resolve_net;
+use crate::bench::sensors::{self, SensorBenchConfig};
 use crate::bench::traci::{self, Method, TraciBenchConfig};
 use anyhow::Context;
 use clap::{Args, Subcommand};
@@ -34,10 +35,103 @@ pub enum BenchCommand {
         #[arg(long)]
         json: bool,
     },
+    /// Milliseconds per frame of the scene build, LiDAR, BEV histogram and camera, on
+    /// worlds from a drive in traffic.
+    Sensors {
+        #[arg(long, default_value = "town05")]
+        net: String,
+        /// Route file (default: `routes/<net>_short.xml`) and route (default: its first).
+        #[arg(long)]
+        routes: Option<std::path::PathBuf>,
+        #[arg(long)]
+        route: Option<String>,
+        /// Worlds kept from the drive (one every 10 ticks).
+        #[arg(long, default_value_t = 40)]
+        worlds: usize,
+        /// Times each world is rendered (medians reported).
+        #[arg(long, default_value_t = 3)]
+        repeats: usize,
+        /// Background traffic (the leaderboard's Town05 density by default).
+        #[arg(long, default_value_t = 120)]
+        vehicles: usize,
+        #[arg(long, default_value_t = 60)]
+        pedestrians: usize,
+        #[arg(long, default_value_t = 0)]
+        seed: u64,
+        /// Print `{"scene_build_ms", "lidar_half_ms", "lidar_full_ms", "bev_ms",
+        /// "camera_ms", "rays_per_s", ...}`.
+        #[arg(long)]
+        json: bool,
+    },
 }
 
 pub fn run(args: BenchArgs) -> anyhow::Result<ExitCode> {
     match args.command {
+        BenchCommand::Sensors {
+            net,
+            routes,
+            route,
+            worlds,
+            repeats,
+            vehicles,
+            pedestrians,
+            seed,
+            json,
+        } => {
+            let net_path = resolve_net(&net);
+            let routes = routes.unwrap_or_else(|| {
+                let stem = net_path
+                    .file_stem()
+                    .and_then(|s| s.to_str())
+                    .unwrap_or("net")
+                    .trim_end_matches(".net")
+                    .to_string();
+                crate::provision::project_root()
+                    .join("routes")
+                    .join(format!("{stem}_short.xml"))
+            });
+            let mut cfg = SensorBenchConfig::new(net_path, routes);
+            cfg.route = route;
+            cfg.worlds = worlds;
+            cfg.repeats = repeats.max(1);
+            cfg.seed = seed;
+            cfg.traffic = crate::sim::TrafficConfig {
+                vehicles,
+                pedestrians,
+            };
+            let dir = tempfile::tempdir().context("creating a temporary directory")?;
+            let rt = tokio::runtime::Builder::new_current_thread()
+                .enable_all()
+                .build()?;
+            let r = rt.block_on(sensors::run(&cfg, dir.path()))?;
+            if json {
+                println!("{}", serde_json::to_string(&r)?);
+                return Ok(ExitCode::SUCCESS);
+            }
+            println!(
+                "bench sensors: {} ({} worlds from a drive, {:.1} actors each on average, {} static solids; median of {} renders each; one core)",
+                cfg.net.display(), r.worlds, r.mean_actors, r.solids, cfg.repeats
+            );
+            println!("{:<34} {:>9}", "stage", "ms");
+            println!(
+                "{:<34} {:>9.1}",
+                "scene build (once per net)", r.scene_build_ms
+            );
+            println!("{:<34} {:>9.2}", "lidar, half sweep", r.lidar_half_ms);
+            println!("{:<34} {:>9.2}", "lidar, full sweep", r.lidar_full_ms);
+            println!(
+                "{:<34} {:>9.2}",
+                "lidar, half sweep, no columns", r.lidar_half_all_boxes_ms
+            );
+            println!("{:<34} {:>9.2}", "bev histogram", r.bev_ms);
+            println!("{:<34} {:>9.2}", "camera 256x256", r.camera_ms);
+            let frame = r.lidar_half_ms + r.bev_ms + r.camera_ms;
+            println!(
+                "lidar (half) + bev + camera = {frame:.2} ms per frame (goal < 10); {:.2} M rays/s, {:.0} returns per half sweep; columns are {:.1}x faster than testing every box",
+                r.rays_per_s / 1e6, r.mean_points_half, r.lidar_half_all_boxes_ms / r.lidar_half_ms
+            );
+            Ok(ExitCode::SUCCESS)
+        }
         BenchCommand::Traci {
             net,
             steps,

@@ -129,27 +129,6 @@ pub fn render(scene: &Scene, world: &World, cfg: &CameraConfig) -> CameraFrame {
     // Depth buffer in f64 for the z-test; the frame keeps f32.
     let mut zbuf = vec![f64::INFINITY; w * h];
 
-    // The ground, pixel by pixel.
-    let sky = Class::Sky.color();
-    for v in 0..h {
-        let zc = -(v as f64 + 0.5 - view.cy) / view.f;
-        for u in 0..w {
-            let i = v * w + u;
-            let yc = -(u as f64 + 0.5 - view.cx) / view.f;
-            let mut color = sky;
-            if zc < 0.0 {
-                let d = [c - s * yc, s + c * yc, zc];
-                if let Some(hit) = scene.ground.hit(view.o, d, cfg.far_m) {
-                    zbuf[i] = hit.t;
-                    frame.depth[i] = hit.t as f32;
-                    frame.semantic[i] = hit.class as u8;
-                    color = hit.class.color();
-                }
-            }
-            frame.rgb[i * 3..i * 3 + 3].copy_from_slice(&color);
-        }
-    }
-
     // The solids, nearest first (fewer overwrites), then each face.
     let o2 = Point2::new(view.o[0], view.o[1]);
     let mut drawn: Vec<(Cuboid, bool)> = scene
@@ -193,6 +172,39 @@ pub fn render(scene: &Scene, world: &World, cfg: &CameraConfig) -> CameraFrame {
     let light = normalize(cfg.light_dir);
     for (b, emissive) in &drawn {
         draw_cuboid(&mut frame, &mut zbuf, &view, b, *emissive, light);
+    }
+
+    // The ground, pixel by pixel, where no solid is nearer.
+    let sky = Class::Sky.color();
+    let footprint = 1.0 / view.f;
+    for v in 0..h {
+        let zc = -(v as f64 + 0.5 - view.cy) / view.f;
+        for u in 0..w {
+            let i = v * w + u;
+            if frame.semantic[i] != Class::Sky as u8 {
+                // A solid is here: the ground counts only if it is nearer.
+                if zc >= 0.0 {
+                    continue;
+                }
+            }
+            let yc = -(u as f64 + 0.5 - view.cx) / view.f;
+            if zc < 0.0 {
+                let d = [c - s * yc, s + c * yc, zc];
+                let t_max = zbuf[i].min(cfg.far_m);
+                if let Some(hit) = scene.ground.hit_lod(view.o, d, t_max, footprint) {
+                    if hit.t < zbuf[i] {
+                        zbuf[i] = hit.t;
+                        frame.depth[i] = hit.t as f32;
+                        frame.semantic[i] = hit.class as u8;
+                        frame.rgb[i * 3..i * 3 + 3].copy_from_slice(&hit.class.color());
+                        continue;
+                    }
+                }
+            }
+            if frame.semantic[i] == Class::Sky as u8 {
+                frame.rgb[i * 3..i * 3 + 3].copy_from_slice(&sky);
+            }
+        }
     }
     frame
 }

@@ -105,7 +105,19 @@ impl Cuboid {
     /// already is).
     #[inline]
     pub fn ray_hit(&self, o: [f64; 3], d: [f64; 3], t_max: f64) -> Option<f64> {
-        let (s, c) = self.yaw.sin_cos();
+        self.ray_hit_turned(self.yaw.sin_cos(), o, d, t_max)
+    }
+
+    /// [`Cuboid::ray_hit`] with the yaw's (sin, cos) given: casting many rays at one
+    /// box, the trigonometry is done once.
+    #[inline]
+    pub fn ray_hit_turned(
+        &self,
+        (s, c): (f64, f64),
+        o: [f64; 3],
+        d: [f64; 3],
+        t_max: f64,
+    ) -> Option<f64> {
         let (dx, dy) = (o[0] - self.center[0], o[1] - self.center[1]);
         let lo = [c * dx + s * dy, -s * dx + c * dy, o[2] - self.center[2]];
         let ld = [c * d[0] + s * d[1], -s * d[0] + c * d[1], d[2]];

@@ -191,6 +191,19 @@ impl GroundMap {
     /// Where the ray `o + t·d` (t in `(0, t_max]`) first meets the ground, with `o`
     /// above the sidewalks. Rays that do not descend never meet it.
     pub fn hit(&self, o: [f64; 3], d: [f64; 3], t_max: f64) -> Option<GroundHit> {
+        self.hit_lod(o, d, t_max, 0.0)
+    }
+
+    /// [`GroundMap::hit`] for a ray that stands for a pixel: curbs are searched in
+    /// steps of the larger of a cell and `footprint_per_t · t` metres (a pixel's width
+    /// on the ground at `t`), since finer detail falls within one pixel anyway.
+    pub fn hit_lod(
+        &self,
+        o: [f64; 3],
+        d: [f64; 3],
+        t_max: f64,
+        footprint_per_t: f64,
+    ) -> Option<GroundHit> {
         if d[2] >= 0.0 || o[2] <= SIDEWALK_HEIGHT_M {
             return None;
         }
@@ -212,7 +225,10 @@ impl GroundMap {
         // cell by cell.
         let horizontal = (d[0] * d[0] + d[1] * d[1]).sqrt();
         if horizontal > 1e-12 {
-            let dt = self.res / horizontal;
+            let step = self
+                .res
+                .max(footprint_per_t * t_top * (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt());
+            let dt = step / horizontal;
             let steps = (((t_end - t_top) / dt).ceil() as usize).min(MAX_CURB_SAMPLES);
             for k in 1..=steps {
                 let t = (t_top + k as f64 * dt).min(t_end);

@@ -184,6 +184,28 @@ pub fn cast(
     sweep: Sweep,
     seed: u64,
 ) -> PointCloud {
+    cast_with(scene, world, cfg, sweep, seed, true)
+}
+
+/// [`cast`] without the azimuth columns: every ray tests every box in range (the
+/// baseline `tat-sumo bench sensors` measures the columns against). Noise-free.
+pub fn cast_all_boxes(scene: &Scene, world: &World, cfg: &LidarConfig, sweep: Sweep) -> PointCloud {
+    let quiet = LidarConfig {
+        noise_stddev_m: 0.0,
+        dropoff_rate: 0.0,
+        ..cfg.clone()
+    };
+    cast_with(scene, world, &quiet, sweep, 0, false)
+}
+
+fn cast_with(
+    scene: &Scene,
+    world: &World,
+    cfg: &LidarConfig,
+    sweep: Sweep,
+    seed: u64,
+    binned: bool,
+) -> PointCloud {
     let ego = &world.ego.pose;
     let (sy, cy) = ego.yaw.sin_cos();
     let [mx, my, mz] = cfg.mount;
@@ -203,6 +225,7 @@ pub fn cast(
             .map(|a| actor_cuboid(scene, a)),
     );
 
+    let turns: Vec<(f64, f64)> = boxes.iter().map(|b| b.yaw.sin_cos()).collect();
     let per_rev = cfg.columns_per_revolution();
     let n_cols = cfg.columns(sweep);
     let step = std::f64::consts::TAU / per_rev as f64;
@@ -226,7 +249,7 @@ pub fn cast(
         let (zb, zt) = (z0 - o[2], z1 - o[2]);
         let hi = zt.atan2(if zt >= 0.0 { near } else { far });
         let lo = zb.atan2(if zb <= 0.0 { near } else { far });
-        let (jlo, jhi) = if near == 0.0 {
+        let (jlo, jhi) = if near == 0.0 || !binned {
             (0, per_rev as i64 - 1)
         } else {
             let centre = (b.center[1] - o[1]).atan2(b.center[0] - o[0]) - ego.yaw;
@@ -312,14 +335,16 @@ pub fn cast(
                 class = Some(h.class);
             }
             for c in column {
-                if c.near >= best * ce {
-                    break;
-                }
-                if e < c.lo || e > c.hi {
-                    continue;
+                if binned {
+                    if c.near >= best * ce {
+                        break;
+                    }
+                    if e < c.lo || e > c.hi {
+                        continue;
+                    }
                 }
                 let b = &boxes[c.solid as usize];
-                if let Some(t) = b.ray_hit(o, d, best) {
+                if let Some(t) = b.ray_hit_turned(turns[c.solid as usize], o, d, best) {
                     best = t;
                     class = Some(b.class);
                 }
