@@ -18,6 +18,7 @@
 //! - [`control`]: Transfuser's PID waypoint controller; the kinematic bicycle model.
 //! - [`agent`]: the `Agent` trait, the route planner giving target points and commands.
 //! - [`sim`]: one episode, tick by tick: SUMO, world snapshot, agent, vehicle model.
+//! - [`dataset`]: the training-data log (frames of the expert's drives) and reading it.
 //! - [`eval`]: leaderboard 1.0 criteria, penalties, scores, results.json and summary.md;
 //!   the batch runner (jobs, resume, shards) and scenario regression.
 //! - [`plot`]: a PNG per route: the map, the route, the driven path, the infractions.
@@ -34,6 +35,7 @@ pub mod agent;
 pub mod bench;
 pub mod cli;
 pub mod control;
+pub mod dataset;
 pub mod eval;
 pub mod geom;
 pub mod net;

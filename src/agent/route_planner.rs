@@ -34,7 +34,10 @@ use std::collections::VecDeque;
 
 /// CARLA's `agents.navigation.local_planner.RoadOption`, with CARLA's numbering
 /// (CILRS picks its command branch as `value − 1`).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
+#[derive(
+    Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash, serde::Serialize, serde::Deserialize,
+)]
+#[serde(rename_all = "snake_case")]
 #[repr(i8)]
 pub enum RoadOption {
     Void = -1,

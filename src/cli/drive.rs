@@ -132,7 +132,7 @@ fn traffic(args: &DriveArgs, net: &Net) -> Option<TrafficConfig> {
     })
 }
 
-fn batch_config(
+pub(crate) fn batch_config(
     drive: &DriveArgs,
     routes: RouteFile,
     net_path: PathBuf,
@@ -148,7 +148,7 @@ fn batch_config(
     cfg
 }
 
-fn read_routes(path: &Path, net: &Net, carla: bool) -> anyhow::Result<RouteFile> {
+pub(crate) fn read_routes(path: &Path, net: &Net, carla: bool) -> anyhow::Result<RouteFile> {
     let coords = if carla {
         Coords::Carla {
             net_offset: crate::geom::Vector2::from(net.location.net_offset),

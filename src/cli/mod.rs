@@ -2,6 +2,7 @@
 //! config before any work starts. Nothing else lives here.
 
 pub mod bench;
+pub mod data;
 pub mod drive;
 pub mod net;
 pub mod routes;
@@ -27,11 +28,15 @@ pub enum Command {
     Merge(drive::MergeArgs),
     /// Run scenario files with expected outcomes; exit 1 on any failed expectation.
     Regress(drive::RegressArgs),
+    /// The expert drives route files; its frames are logged for training.
+    Collect(data::CollectArgs),
+    /// Logged datasets: re-create a frame's sensors (`dataset render`), count (`dataset stats`).
+    Dataset(data::DatasetArgs),
     /// Questions about a road network (`net info`).
     Net(net::NetArgs),
     /// Route files: generate (`routes gen`) and check (`routes check`).
     Routes(routes::RoutesArgs),
-    /// Measured speed beside the alternatives (`bench traci`).
+    /// Measured speed beside the alternatives (`bench traci`, `bench sensors`).
     Bench(bench::BenchArgs),
 }
 
@@ -42,6 +47,8 @@ pub fn run(cli: Cli) -> anyhow::Result<ExitCode> {
         Command::Eval(args) => drive::eval(args),
         Command::Merge(args) => drive::merge_dirs(args),
         Command::Regress(args) => drive::regress(args),
+        Command::Collect(args) => data::collect(args),
+        Command::Dataset(args) => data::dataset(args),
         Command::Net(args) => net::run(args),
         Command::Routes(args) => routes::run(args),
         Command::Bench(args) => bench::run(args),

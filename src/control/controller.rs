@@ -76,7 +76,7 @@ impl Default for ControllerConfig {
 /// A driving command for one step.
 ///
 /// Invariant kept by every constructor here: `brake` implies `throttle == 0`.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Control {
     /// Normalised steering in [-1, 1]; **positive = turn left** (counter-clockwise).
     /// ±1 is the vehicle's maximum road-wheel angle. CARLA's sign is the opposite.

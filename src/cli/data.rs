@@ -1,0 +1,293 @@
+//! `tat-sumo collect` (the expert drives, frames are logged) and `tat-sumo dataset
+//! render|stats` (re-create a frame's sensors; count what a dataset holds).
+
+use super::drive::{batch_config, DriveArgs};
+use crate::dataset::{
+    read_frames, render_frame, Dataset, DatasetIndex, FrameLogger, RouteEntry, Stats, FORMAT,
+    FRAME_EVERY_TICKS,
+};
+use crate::eval::batch::run_batch_observed;
+use crate::plot::encode_png;
+use crate::sensors::{SceneConfig, Sensing, SensorRig};
+use crate::sim::TickObserver;
+use anyhow::{bail, Context};
+use clap::{Args, Subcommand};
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+use std::sync::{Arc, Mutex};
+use std::time::Instant;
+
+#[derive(Debug, Args)]
+pub struct CollectArgs {
+    /// Route files (leaderboard XML); each is driven on the net of its routes' town.
+    #[arg(long, required = true, num_args = 1..)]
+    pub routes: Vec<PathBuf>,
+    /// The net for every file (default: each file's town).
+    #[arg(long)]
+    pub net: Option<String>,
+    #[arg(long)]
+    pub out: PathBuf,
+    /// SUMO instances in parallel.
+    #[arg(long, default_value_t = 1)]
+    pub jobs: usize,
+    /// Continue a stopped collection: routes already logged are skipped.
+    #[arg(long)]
+    pub resume: bool,
+    #[command(flatten)]
+    pub drive: DriveArgs,
+}
+
+#[derive(Debug, Args)]
+pub struct DatasetArgs {
+    #[command(subcommand)]
+    pub command: DatasetCommand,
+}
+
+#[derive(Debug, Subcommand)]
+pub enum DatasetCommand {
+    /// Re-create frame K's sensors and check them against the log.
+    Render {
+        dir: PathBuf,
+        /// The frame, counting through the routes in index order.
+        #[arg(long)]
+        frame: usize,
+        /// Write camera.png, bev.png, bev.f32 (2×H×W little-endian) there.
+        #[arg(long)]
+        out: Option<PathBuf>,
+    },
+    /// Frames, towns, commands, speeds.
+    Stats {
+        dir: PathBuf,
+        #[arg(long)]
+        json: bool,
+    },
+}
+
+/// A route id as a file name.
+fn file_name(id: &str) -> String {
+    id.chars()
+        .map(|c| {
+            if c.is_ascii_alphanumeric() || "-_.".contains(c) {
+                c
+            } else {
+                '_'
+            }
+        })
+        .collect()
+}
+
+/// A net path as the index keeps it: relative to the project root when inside it.
+fn net_entry(path: &Path) -> String {
+    let root = crate::provision::project_root();
+    let abs = std::fs::canonicalize(path).unwrap_or_else(|_| path.to_path_buf());
+    let root = std::fs::canonicalize(&root).unwrap_or(root);
+    abs.strip_prefix(&root)
+        .map(|p| p.to_path_buf())
+        .unwrap_or(abs)
+        .display()
+        .to_string()
+}
+
+pub fn collect(args: CollectArgs) -> anyhow::Result<ExitCode> {
+    if args.drive.agent != "expert" {
+        bail!(
+            "--agent {}: collect drives the privileged expert (--agent expert)",
+            args.drive.agent
+        );
+    }
+    let wall = Instant::now();
+    std::fs::create_dir_all(&args.out)
+        .with_context(|| format!("creating {}", args.out.display()))?;
+    let scene_cfg = SceneConfig::default();
+    let rig = SensorRig::default();
+    let errors = Arc::new(Mutex::new(Vec::<String>::new()));
+    let mut entries = Vec::new();
+    let mut stems = std::collections::BTreeSet::new();
+    for routes_path in &args.routes {
+        let (net_path, net, _) =
+            super::routes::load(routes_path, args.net.as_deref(), args.drive.carla_coords)?;
+        let routes = super::drive::read_routes(routes_path, &net, args.drive.carla_coords)?;
+        let stem = routes_path
+            .file_stem()
+            .and_then(|s| s.to_str())
+            .unwrap_or("routes")
+            .to_string();
+        if !stems.insert(stem.clone()) {
+            bail!(
+                "{}: two route files named {stem}; rename one",
+                routes_path.display()
+            );
+        }
+        let town = net_path
+            .file_stem()
+            .and_then(|s| s.to_str())
+            .unwrap_or("net")
+            .trim_end_matches(".net")
+            .to_string();
+        eprintln!(
+            "collecting {} ({} routes on {town}) ...",
+            routes_path.display(),
+            routes.routes.len()
+        );
+        let sensing = Arc::new(Sensing::new(&net, &scene_cfg, rig.clone()));
+        let frames_dir = args.out.join("frames").join(&stem);
+        let mut cfg = batch_config(
+            &args.drive,
+            routes.clone(),
+            net_path.clone(),
+            &net,
+            args.out.join("runs").join(&stem),
+            false,
+        );
+        cfg.jobs = args.jobs.max(1);
+        cfg.resume = args.resume;
+        cfg.events.pinned = crate::scenario::events::read_scenarios(routes_path)?;
+        let make_observer =
+            |_: usize, spec: &crate::scenario::RouteSpec| -> Box<dyn TickObserver> {
+                let path = frames_dir.join(format!("{}.jsonl.gz", file_name(&spec.id)));
+                Box::new(FrameLogger::new(
+                    &spec.id,
+                    path,
+                    sensing.clone(),
+                    errors.clone(),
+                ))
+            };
+        let make_agent = || -> Box<dyn crate::agent::Agent> {
+            Box::new(crate::agent::expert::ExpertAgent::default())
+        };
+        let results = run_batch_observed(&cfg, &make_agent, &make_observer, &|rec, _, _, _| {
+            eprintln!(
+                "  route {}: {} RC {:.1} ({:.0} s game time)",
+                rec.route_id,
+                rec.status.as_str(),
+                rec.scores.score_route.0,
+                rec.meta.duration_game
+            );
+        })?;
+        for rec in &results.records {
+            let Some(spec) = routes.routes.get(rec.index) else {
+                continue;
+            };
+            let file = Path::new("frames")
+                .join(&stem)
+                .join(format!("{}.jsonl.gz", file_name(&spec.id)));
+            let full = args.out.join(&file);
+            let frames = if full.exists() {
+                read_frames(&full)?.len()
+            } else {
+                0
+            };
+            entries.push(RouteEntry {
+                net: net_entry(&net_path),
+                town: town.clone(),
+                routes_file: routes_path.display().to_string(),
+                route_id: spec.id.clone(),
+                file: file.display().to_string(),
+                frames,
+                status: rec.status.as_str().to_string(),
+            });
+        }
+        Dataset::write_index(
+            &args.out,
+            &DatasetIndex {
+                format: FORMAT.to_string(),
+                scene: scene_cfg.clone(),
+                rig: rig.clone(),
+                frame_every_ticks: FRAME_EVERY_TICKS,
+                routes: entries.clone(),
+            },
+        )?;
+    }
+    let frames: usize = entries.iter().map(|e| e.frames).sum();
+    println!(
+        "{frames} frames from {} routes in {:.0} s: {}",
+        entries.len(),
+        wall.elapsed().as_secs_f64(),
+        args.out.join("index.json").display()
+    );
+    let errors = errors.lock().unwrap_or_else(|p| p.into_inner());
+    if let Some(e) = errors.first() {
+        bail!("{} frame logs failed; the first: {e}", errors.len());
+    }
+    Ok(ExitCode::SUCCESS)
+}
+
+pub fn dataset(args: DatasetArgs) -> anyhow::Result<ExitCode> {
+    match args.command {
+        DatasetCommand::Render { dir, frame, out } => {
+            let ds = Dataset::open(&dir)?;
+            let (entry, f) = ds.frame(frame)?;
+            let sensing = ds.sensing(entry)?;
+            let obs = render_frame(&sensing, &f);
+            let digest = format!("{:016x}", obs.digest());
+            let r = &ds.index.routes[entry];
+            println!(
+                "frame {frame}: route {} of {} ({}), tick {}, {} actors, digest {digest}",
+                r.route_id,
+                r.routes_file,
+                r.town,
+                f.tick,
+                f.world.actors.len()
+            );
+            if let Some(out) = out {
+                std::fs::create_dir_all(&out)
+                    .with_context(|| format!("creating {}", out.display()))?;
+                if let Some(cam) = &obs.camera {
+                    std::fs::write(
+                        out.join("camera.png"),
+                        encode_png(cam.width, cam.height, &cam.rgb),
+                    )?;
+                }
+                if let Some(bev) = &obs.bev {
+                    std::fs::write(
+                        out.join("bev.png"),
+                        encode_png(bev.cols as u32, bev.rows as u32, &bev.to_rgb()),
+                    )?;
+                    let bytes: Vec<u8> = bev.data.iter().flat_map(|v| v.to_le_bytes()).collect();
+                    std::fs::write(out.join("bev.f32"), bytes)?;
+                }
+                println!("wrote camera.png, bev.png, bev.f32 to {}", out.display());
+            }
+            if digest != f.digest {
+                eprintln!(
+                    "the re-rendered sensors differ from the log (logged digest {})",
+                    f.digest
+                );
+                return Ok(ExitCode::from(1));
+            }
+            println!("same as logged");
+            Ok(ExitCode::SUCCESS)
+        }
+        DatasetCommand::Stats { dir, json } => {
+            let ds = Dataset::open(&dir)?;
+            let s = Stats::of(&ds)?;
+            if json {
+                println!("{}", serde_json::to_string(&s)?);
+                return Ok(ExitCode::SUCCESS);
+            }
+            println!(
+                "{}: {} frames from {} routes",
+                dir.display(),
+                s.frames,
+                s.routes
+            );
+            let line = |name: &str, m: &std::collections::BTreeMap<String, usize>| {
+                let parts: Vec<String> = m.iter().map(|(k, v)| format!("{k} {v}")).collect();
+                println!("  {name:<9} {}", parts.join(", "));
+            };
+            line("towns", &s.towns);
+            line("commands", &s.commands);
+            line("routes", &s.statuses);
+            println!(
+                "  speed     mean {:.2} m/s, p10 {:.2}, p50 {:.2}, p90 {:.2}; braking in {:.1} % of frames; {:.1} actors a frame",
+                s.speed_mean,
+                s.speed_p10,
+                s.speed_p50,
+                s.speed_p90,
+                100.0 * s.braking,
+                s.actors_mean
+            );
+            Ok(ExitCode::SUCCESS)
+        }
+    }
+}
