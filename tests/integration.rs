@@ -1,6 +1,7 @@
 //! The integration test binary: one module per area. Tests start a real `sumo`.
 
 mod criteria;
+mod dataset;
 mod events;
 mod net_info;
 mod net_route;

@@ -64,6 +64,9 @@ pub struct RunArgs {
     /// Record the drive into DIR: camera, BEV and top-down PNGs per tick and `run.gif`.
     #[arg(long, value_name = "DIR")]
     pub record: Option<PathBuf>,
+    /// Record every this many ticks (1 = every 0.05 s).
+    #[arg(long, default_value_t = 1, value_name = "TICKS")]
+    pub record_every: u64,
     #[command(flatten)]
     pub drive: DriveArgs,
 }
@@ -271,10 +274,17 @@ pub fn run(args: RunArgs) -> anyhow::Result<ExitCode> {
         )));
     }
     let record_errors = Arc::new(Mutex::new(Vec::new()));
+    let every = args.record_every.max(1);
+    let record_cfg = RecordConfig {
+        every_ticks: every,
+        // The GIF plays at about 10 frames a second of game time.
+        gif_every: (2 / every).max(1),
+        ..RecordConfig::default()
+    };
     let make_observer = |_: usize, _: &crate::scenario::RouteSpec| -> Box<dyn TickObserver> {
         match (&args.record, &cfg.episode.sensing) {
             (Some(dir), Some(sensing)) => Box::new(
-                Recorder::new(dir, sensing.clone(), RecordConfig::default())
+                Recorder::new(dir, sensing.clone(), record_cfg.clone())
                     .with_error_sink(record_errors.clone()),
             ),
             _ => Box::new(NoObserver),
