@@ -25,6 +25,8 @@ pub struct RecordConfig {
     pub gif_every: u64,
     /// Write the per-frame PNGs (the GIF is always written).
     pub pngs: bool,
+    /// Height of the GIF's panels, pixels (each panel is scaled to it).
+    pub gif_height_px: u32,
 }
 
 impl Default for RecordConfig {
@@ -34,6 +36,7 @@ impl Default for RecordConfig {
             every_ticks: 1,
             gif_every: 2,
             pngs: true,
+            gif_height_px: 256,
         }
     }
 }
@@ -115,8 +118,8 @@ impl Recorder {
             }
         }
         if self.frames % self.cfg.gif_every.max(1) == 0 {
-            // Camera | BEV | top-down, each scaled to the camera's height.
-            let h = cam.height as usize;
+            // Camera | BEV | top-down, each scaled to the GIF's height.
+            let h = self.cfg.gif_height_px.max(16) as usize;
             let panels = [
                 (cam.width as usize, cam.height as usize, &cam.rgb),
                 (bev.cols, bev.rows, &bev_rgb),

@@ -4,8 +4,10 @@
 //! what the sensors meet in an evaluation.
 //!
 //! Measured: the scene build (once per net), the LiDAR (half and full sweep), the
-//! BEV histogram (from the half sweep) and the camera; the LiDAR is also cast with
-//! every box tested by every ray (no azimuth columns), the structure's baseline.
+//! BEV histogram (from the half sweep) and the camera. The LiDAR's boxes are also
+//! cast through two baselines, with the same ground: every box tested by every ray
+//! (no azimuth columns), and parry3d's BVH (a `Compound` of cuboids built per frame,
+//! as our columns are, and cast ray by ray).
 //! Each world is rendered `repeats` times in turn and the medians are reported.
 
 use crate::agent::expert::ExpertAgent;
@@ -64,6 +66,8 @@ pub struct SensorBench {
     pub rays_per_s: f64,
     /// The half sweep with every box tested by every ray.
     pub lidar_half_all_boxes_ms: f64,
+    /// The half sweep with the boxes in parry3d's BVH.
+    pub lidar_half_parry_ms: f64,
     pub worlds: usize,
     pub mean_actors: f64,
     pub mean_points_half: f64,
@@ -136,6 +140,7 @@ pub async fn run(cfg: &SensorBenchConfig, work: &Path) -> anyhow::Result<SensorB
     let scene = scene.expect("at least one build");
     let (mut half, mut full, mut bev, mut cam, mut brute) =
         (vec![], vec![], vec![], vec![], vec![]);
+    let mut parry = vec![];
     let (mut rays, mut points) = (0usize, 0usize);
     for _ in 0..cfg.repeats.max(1) {
         for w in &keep.worlds {
@@ -151,6 +156,16 @@ pub async fn run(cfg: &SensorBenchConfig, work: &Path) -> anyhow::Result<SensorB
             cam.push(t);
             let (_, t) = ms(|| lidar::cast_all_boxes(&scene, w, &rig.lidar, Sweep::Half));
             brute.push(t);
+            let (pc, t) = ms(|| cast_parry(&scene, w, &rig.lidar));
+            parry.push(t);
+            // Same rays, same boxes: the two casts must agree (f32 inside parry).
+            if pc != cloud.points.len() {
+                tracing::debug!(
+                    ours = cloud.points.len(),
+                    parry = pc,
+                    "return counts differ"
+                );
+            }
         }
     }
     let n = keep.worlds.len();
@@ -163,9 +178,71 @@ pub async fn run(cfg: &SensorBenchConfig, work: &Path) -> anyhow::Result<SensorB
         camera_ms: median(cam),
         rays_per_s: rays as f64 / (lidar_half_ms / 1e3),
         lidar_half_all_boxes_ms: median(brute),
+        lidar_half_parry_ms: median(parry),
         worlds: n,
         mean_actors: keep.worlds.iter().map(|w| w.actors.len()).sum::<usize>() as f64 / n as f64,
         mean_points_half: points as f64 / (n * cfg.repeats.max(1)) as f64,
         solids: scene.solids.len(),
     })
+}
+
+/// The half sweep with the same ground and the boxes in parry3d's BVH; returns the
+/// number of returns.
+fn cast_parry(scene: &Scene, world: &World, cfg: &crate::sensors::LidarConfig) -> usize {
+    use parry3d::math::{Pose, Vec3};
+    use parry3d::query::{Ray, RayCast};
+    use parry3d::shape::{Compound, SharedShape};
+    let ego = &world.ego.pose;
+    let (sy, cy) = ego.yaw.sin_cos();
+    let [mx, my, mz] = cfg.mount;
+    let o = [ego.x + cy * mx - sy * my, ego.y + sy * mx + cy * my, mz];
+    let o2 = crate::geom::Point2::new(o[0], o[1]);
+    let range = cfg.range_m;
+    let mut boxes: Vec<crate::sensors::Cuboid> = scene
+        .solids_near(o2, range)
+        .into_iter()
+        .map(|i| scene.solids[i as usize])
+        .collect();
+    boxes.extend(world.actors.iter().map(|a| lidar::actor_cuboid(scene, a)));
+    // parry works in f32: boxes relative to the sensor keep the precision.
+    let parts: Vec<(Pose, SharedShape)> = boxes
+        .iter()
+        .filter(|b| b.distance2(o2) > 0.0)
+        .map(|b| {
+            let t = Vec3::new(
+                (b.center[0] - o[0]) as f32,
+                (b.center[1] - o[1]) as f32,
+                (b.center[2] - o[2]) as f32,
+            );
+            let shape = SharedShape::cuboid(b.half[0] as f32, b.half[1] as f32, b.half[2] as f32);
+            (Pose::new(t, Vec3::new(0.0, 0.0, b.yaw as f32)), shape)
+        })
+        .collect();
+    let compound = (!parts.is_empty()).then(|| Compound::new(parts));
+    let n_cols = cfg.columns(Sweep::Half);
+    let step = std::f64::consts::TAU / cfg.columns_per_revolution() as f64;
+    let start = (n_cols as f64 - 1.0) / 2.0 * step;
+    let mut returns = 0;
+    for j in 0..n_cols {
+        let (sw, cw) = (start - j as f64 * step + ego.yaw).sin_cos();
+        for i in 0..cfg.channels {
+            let e = cfg.elevation(i);
+            let d = [e.cos() * cw, e.cos() * sw, e.sin()];
+            let mut best = range;
+            let mut hit = false;
+            if let Some(h) = scene.ground.hit(o, d, range) {
+                best = h.t;
+                hit = true;
+            }
+            if let Some(c) = &compound {
+                let ray = Ray::new(Vec3::ZERO, Vec3::new(d[0] as f32, d[1] as f32, d[2] as f32));
+                if let Some(t) = c.cast_local_ray(&ray, best as f32, true) {
+                    best = t as f64;
+                    hit = true;
+                }
+            }
+            returns += usize::from(hit && best <= range);
+        }
+    }
+    returns
 }

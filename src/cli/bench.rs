@@ -127,8 +127,8 @@ pub fn run(args: BenchArgs) -> anyhow::Result<ExitCode> {
             println!("{:<34} {:>9.2}", "camera 256x256", r.camera_ms);
             let frame = r.lidar_half_ms + r.bev_ms + r.camera_ms;
             println!(
-                "lidar (half) + bev + camera = {frame:.2} ms per frame (goal < 10); {:.2} M rays/s, {:.0} returns per half sweep; columns are {:.1}x faster than testing every box",
-                r.rays_per_s / 1e6, r.mean_points_half, r.lidar_half_all_boxes_ms / r.lidar_half_ms
+                "lidar (half) + bev + camera = {frame:.2} ms per frame (goal < 10); {:.2} M rays/s, {:.0} returns per half sweep; columns are {:.1}x faster than testing every box and {:.1}x faster than parry3d's BVH",
+                r.rays_per_s / 1e6, r.mean_points_half, r.lidar_half_all_boxes_ms / r.lidar_half_ms, r.lidar_half_parry_ms / r.lidar_half_ms
             );
             Ok(ExitCode::SUCCESS)
         }

@@ -67,6 +67,9 @@ pub struct RunArgs {
     /// Record every this many ticks (1 = every 0.05 s).
     #[arg(long, default_value_t = 1, value_name = "TICKS")]
     pub record_every: u64,
+    /// Height of the recording's GIF, pixels (camera | BEV | top-down side by side).
+    #[arg(long, default_value_t = 256, value_name = "PX")]
+    pub record_gif_height: u32,
     #[command(flatten)]
     pub drive: DriveArgs,
 }
@@ -279,6 +282,7 @@ pub fn run(args: RunArgs) -> anyhow::Result<ExitCode> {
         every_ticks: every,
         // The GIF plays at about 10 frames a second of game time.
         gif_every: (2 / every).max(1),
+        gif_height_px: args.record_gif_height,
         ..RecordConfig::default()
     };
     let make_observer = |_: usize, _: &crate::scenario::RouteSpec| -> Box<dyn TickObserver> {

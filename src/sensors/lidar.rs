@@ -43,6 +43,8 @@ pub struct LidarConfig {
     pub noise_stddev_m: f64,
     /// Share of points dropped at random (0: none).
     pub dropoff_rate: f64,
+    /// What one frame holds (what [`observe`](super::observe) casts).
+    pub sweep: Sweep,
 }
 
 impl Default for LidarConfig {
@@ -58,6 +60,7 @@ impl Default for LidarConfig {
             mount: [1.3, 0.0, 2.5],
             noise_stddev_m: 0.0,
             dropoff_rate: 0.0,
+            sweep: Sweep::Half,
         }
     }
 }

@@ -172,7 +172,7 @@ pub fn observe(
     seed: u64,
 ) -> Observation {
     let bev = want.lidar.then(|| {
-        let cloud = lidar::cast(scene, world, &rig.lidar, Sweep::Half, seed);
+        let cloud = lidar::cast(scene, world, &rig.lidar, rig.lidar.sweep, seed);
         Bev::from_points(&cloud, &rig.bev)
     });
     let camera = want
