@@ -5,6 +5,7 @@ mod events;
 mod net_info;
 mod net_route;
 mod routes;
+mod sensors;
 mod sim;
 mod towns;
 mod traci_mock;
