@@ -808,6 +808,42 @@ fn a_red_light_renders_red_and_turns_green_with_the_state() {
     assert!(count_class(&unknown, Class::SignalHead) > 20);
 }
 
+#[test]
+fn signal_poles_stand_off_the_carriageway() {
+    // town06's interchanges put an outgoing ramp right beside an incoming one: the
+    // approach's kerb pole must not stand in the other ramp's lane.
+    let net = Net::from_file(root().join("sumo-nets/town06.net.xml")).expect("town06");
+    let scene = Scene::build(&net, &SceneConfig::default());
+    let poles: Vec<_> = scene
+        .solids
+        .iter()
+        .filter(|b| b.class == Class::Pole && b.z_range().0 < 0.01)
+        .collect();
+    assert!(poles.len() > 10, "{} poles", poles.len());
+    let car_lanes: Vec<_> = net
+        .lanes()
+        .iter()
+        .filter(|l| l.allows(tat_sumo::net::VClass::Passenger))
+        .collect();
+    for b in poles {
+        let p = Point2::new(b.center[0], b.center[1]);
+        let class = scene.ground.class_at(p.x, p.y);
+        assert!(
+            !matches!(class, Class::Road | Class::Marking),
+            "pole at {p:?} on {class:?}"
+        );
+        for l in &car_lanes {
+            let pr = l.shape.project(p);
+            assert!(
+                pr.distance >= l.width.0 / 2.0 + b.half[0],
+                "pole at {p:?} in lane {} ({:.2} m from its centre)",
+                l.id,
+                pr.distance
+            );
+        }
+    }
+}
+
 // ---------------------------------------------------------------------------------
 // The histogram's height split.
 

@@ -153,7 +153,7 @@ impl Scene {
         paint_ground(net, config, &mut ground);
         let mut solids = Vec::new();
         let mut heads = Vec::new();
-        place_signals(net, config, &mut solids, &mut heads);
+        place_signals(net, config, &ground, &mut solids, &mut heads);
         place_buildings(&ground, bbox, config, &mut solids);
         let index = RTree::bulk_load(
             solids
@@ -380,9 +380,23 @@ fn lane_end(lane: &Lane) -> (Point2, Vector2) {
     (b, (b - a).try_normalize(1e-9).unwrap_or(Vector2::x()))
 }
 
+/// The first point from `p` outward along the unit `out` (0.25 m steps, up to 10 m)
+/// where a pole leaves the carriageway clear: neither its centre nor 0.2 m inside it is
+/// road or marking. Beside an edge's right lane there may be another edge's lanes (one-
+/// way edges side by side, ramps at an interchange) or a bike lane; `p` itself when
+/// nothing clear is near.
+fn off_carriageway(g: &GroundMap, p: Point2, out: Vector2) -> Point2 {
+    let paved = |q: Point2| matches!(g.class_at(q.x, q.y), Class::Road | Class::Marking);
+    (0..=40)
+        .map(|k| p + out * (k as f64 * 0.25))
+        .find(|&q| !paved(q) && !paved(q - out * 0.2))
+        .unwrap_or(p)
+}
+
 fn place_signals(
     net: &Net,
     cfg: &SceneConfig,
+    ground: &GroundMap,
     solids: &mut Vec<Cuboid>,
     heads: &mut Vec<SignalHead>,
 ) {
@@ -402,7 +416,11 @@ fn place_signals(
         let (end, dir) = lane_end(right);
         let to_right = Vector2::new(dir.y, -dir.x);
         let facing = (-dir.y).atan2(-dir.x);
-        let kerb = end + to_right * (right.width.0 / 2.0 + 0.7) - dir * 0.3;
+        let kerb = off_carriageway(
+            ground,
+            end + to_right * (right.width.0 / 2.0 + 0.7) - dir * 0.3,
+            to_right,
+        );
         if controls.contains(&Some(StopControl::TrafficLight)) {
             let h = cfg.signal_pole_height_m;
             solids.push(Cuboid::standing(
