@@ -394,13 +394,16 @@ fn a_box_ahead_lands_in_the_expected_bev_pixels_and_camera_rectangle() {
         assert!(outside.is_empty(), "channel 1 lit off the car: {outside:?}");
         assert!(inside >= 20, "channel 1 lit on the car: {inside} pixels");
         // The rows and columns: the footprint's extent at 8 px/m from 32 m ahead and
-        // 16 m left (the car's near corner is ≈ 11.4 m ahead of the sensor: row ≈ 164).
+        // 16 m left. By hand: the box turned 0.3 rad reaches ±(2.25 cos 0.3 + 0.9 sin
+        // 0.3) = ±2.415 m along x and ±1.524 m along y, so x ∈ [11.285, 16.115] m ahead
+        // of the sensor (rows 127..=165), y ∈ [−0.525, 2.525] m (columns 107..=132).
         let xs = foot.iter().map(|p| p.0);
         let ys = foot.iter().map(|p| p.1);
         let row_lo = ((32.0 - xs.clone().fold(f64::MIN, f64::max)) * PX_PER_M).floor() as usize;
         let row_hi = ((32.0 - xs.fold(f64::MAX, f64::min)) * PX_PER_M).floor() as usize;
         let col_lo = ((16.0 - ys.clone().fold(f64::MIN, f64::max)) * PX_PER_M).floor() as usize;
         let col_hi = ((16.0 - ys.fold(f64::MAX, f64::min)) * PX_PER_M).floor() as usize;
+        assert_eq!((row_lo, row_hi, col_lo, col_hi), (127, 165, 107, 132));
         for r in 0..bev.rows {
             for c in 0..bev.cols {
                 if bev.at(1, r, c) > 0.0 {
