@@ -134,6 +134,19 @@ fn collected_frames_render_to_the_logged_bytes() {
     assert!(!r.status.success());
     assert!(String::from_utf8_lossy(&r.stderr).contains("frame 100000"));
 
+    // `dataset verify` re-renders every frame and finds none changed.
+    let v = tat_sumo()
+        .args(["dataset", "verify", "--every", "3"])
+        .arg(&out)
+        .output()
+        .unwrap();
+    assert!(v.status.success(), "{}", String::from_utf8_lossy(&v.stderr));
+    assert!(
+        String::from_utf8_lossy(&v.stdout).contains(": 0 differ"),
+        "{}",
+        String::from_utf8_lossy(&v.stdout)
+    );
+
     // `dataset stats` counts the same frames.
     let s = tat_sumo()
         .args(["dataset", "stats", "--json"])

@@ -55,6 +55,12 @@ pub enum DatasetCommand {
         #[arg(long)]
         out: Option<PathBuf>,
     },
+    /// Re-render every K-th frame and compare with the logged digests.
+    Verify {
+        dir: PathBuf,
+        #[arg(long, default_value_t = 1)]
+        every: usize,
+    },
     /// Frames, towns, commands, speeds.
     Stats {
         dir: PathBuf,
@@ -257,6 +263,43 @@ pub fn dataset(args: DatasetArgs) -> anyhow::Result<ExitCode> {
             }
             println!("same as logged");
             Ok(ExitCode::SUCCESS)
+        }
+        DatasetCommand::Verify { dir, every } => {
+            let ds = Dataset::open(&dir)?;
+            let wall = Instant::now();
+            let mut scenes: std::collections::BTreeMap<String, Sensing> = Default::default();
+            let (mut checked, mut bad) = (0usize, 0usize);
+            let mut k = 0usize;
+            for (i, r) in ds.index.routes.iter().enumerate() {
+                if !scenes.contains_key(&r.net) {
+                    scenes.insert(r.net.clone(), ds.sensing(i)?);
+                }
+                let sensing = &scenes[&r.net];
+                for f in ds.route_frames(i)? {
+                    if k % every.max(1) == 0 {
+                        checked += 1;
+                        let d = format!("{:016x}", render_frame(sensing, &f).digest());
+                        if d != f.digest {
+                            bad += 1;
+                            eprintln!(
+                                "route {} of {}, tick {}: digest {d}, logged {}",
+                                r.route_id, r.routes_file, f.tick, f.digest
+                            );
+                        }
+                    }
+                    k += 1;
+                }
+            }
+            println!(
+                "{checked} frames re-rendered in {:.0} s: {} differ from the log",
+                wall.elapsed().as_secs_f64(),
+                bad
+            );
+            Ok(if bad == 0 {
+                ExitCode::SUCCESS
+            } else {
+                ExitCode::from(1)
+            })
         }
         DatasetCommand::Stats { dir, json } => {
             let ds = Dataset::open(&dir)?;

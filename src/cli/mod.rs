@@ -30,7 +30,7 @@ pub enum Command {
     Regress(drive::RegressArgs),
     /// The expert drives route files; its frames are logged for training.
     Collect(data::CollectArgs),
-    /// Logged datasets: re-create a frame's sensors (`dataset render`), count (`dataset stats`).
+    /// Logged datasets: re-create a frame's sensors (`dataset render`, `dataset verify`), count (`dataset stats`).
     Dataset(data::DatasetArgs),
     /// Questions about a road network (`net info`).
     Net(net::NetArgs),

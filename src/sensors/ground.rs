@@ -18,6 +18,12 @@ use crate::geom::Point2;
 
 /// How far sidewalks stand above the road, metres.
 pub const SIDEWALK_HEIGHT_M: f64 = 0.15;
+/// The finest ground map allowed, metres.
+pub const MIN_RESOLUTION_M: f64 = 0.02;
+/// Coordinates beyond this are cut off, metres (no net is 200 km wide).
+const MAX_EXTENT_M: f64 = 100_000.0;
+/// Most tiles a map may have (their table costs 8 bytes each).
+const MAX_TILES: usize = 1 << 22;
 /// Cells per tile side.
 const TILE: usize = 64;
 /// A ray descending to the road through a sidewalk's height is sampled this many
@@ -48,17 +54,30 @@ pub struct GroundMap {
 impl GroundMap {
     /// An all-terrain map covering `bbox` = `[xmin, ymin, xmax, ymax]` at `res` metres.
     pub fn new(bbox: [f64; 4], res: f64) -> Self {
+        // A finer map than 2 cm, or one of absurd extent, would not fit in memory.
         let res = if res.is_finite() && res > 0.0 {
-            res
+            res.max(MIN_RESOLUTION_M)
         } else {
             0.1
         };
-        let span = |a: f64, b: f64| {
+        let bbox = bbox.map(|v| {
+            if v.is_finite() {
+                v.clamp(-MAX_EXTENT_M, MAX_EXTENT_M)
+            } else {
+                0.0
+            }
+        });
+        let span = |a: f64, b: f64, res: f64| {
             (((b - a).max(0.0) / res).ceil() as usize)
                 .div_ceil(TILE)
                 .max(1)
         };
-        let (tiles_x, tiles_y) = (span(bbox[0], bbox[2]), span(bbox[1], bbox[3]));
+        let mut res = res;
+        // Coarser than asked rather than a tile table that does not fit in memory.
+        while span(bbox[0], bbox[2], res) * span(bbox[1], bbox[3], res) > MAX_TILES {
+            res *= 2.0;
+        }
+        let (tiles_x, tiles_y) = (span(bbox[0], bbox[2], res), span(bbox[1], bbox[3], res));
         GroundMap {
             x0: bbox[0],
             y0: bbox[1],

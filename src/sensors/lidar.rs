@@ -70,7 +70,8 @@ impl LidarConfig {
     pub fn columns_per_revolution(&self) -> usize {
         let per_rev =
             self.points_per_second / self.rotation_hz.max(1e-9) / self.channels.max(1) as f64;
-        (per_rev.round() as usize).max(1)
+        // Bounded so that a zero rotation rate cannot ask for trillions of columns.
+        (per_rev.round() as usize).clamp(1, MAX_COLUMNS)
     }
 
     /// Azimuth columns in one frame of `sweep`.
@@ -92,6 +93,9 @@ impl LidarConfig {
             .to_radians()
     }
 }
+
+/// Most azimuth columns one revolution may have (the leaderboard's rig has 938).
+pub const MAX_COLUMNS: usize = 1 << 16;
 
 /// How much of a revolution one frame holds.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]

@@ -504,6 +504,9 @@ fn head_link(net: &Net, lane: LaneId) -> Option<(String, u32)> {
     Some((net.traffic_light(c.tls?).id.clone(), c.link_index?))
 }
 
+/// Most cells of the building grid (16 M: a 8 km square net at 2 m).
+const MAX_BUILDING_CELLS: usize = 1 << 24;
+
 /// Facade colours buildings are drawn from.
 const FACADES: [Rgb; 6] = [
     [170, 140, 120],
@@ -517,9 +520,16 @@ const FACADES: [Rgb; 6] = [
 /// Fill the unpaved blocks with buildings: a coarse grid marks cells within the
 /// setback of anything paved; the rest is cut into seeded rectangular lots.
 fn place_buildings(g: &GroundMap, bbox: [f64; 4], cfg: &SceneConfig, solids: &mut Vec<Cuboid>) {
-    let cell = cfg.building_cell_m.max(0.5);
-    let nx = ((bbox[2] - bbox[0]) / cell).floor().max(0.0) as usize;
-    let ny = ((bbox[3] - bbox[1]) / cell).floor().max(0.0) as usize;
+    let mut cell = cfg.building_cell_m.max(0.5);
+    let cells = |cell: f64| {
+        let n = |a: f64, b: f64| ((b - a) / cell).floor().clamp(0.0, 1e9) as usize;
+        (n(bbox[0], bbox[2]), n(bbox[1], bbox[3]))
+    };
+    // A net of absurd extent gets a coarser grid, not an allocation that fails.
+    while cells(cell).0.saturating_mul(cells(cell).1) > MAX_BUILDING_CELLS {
+        cell *= 2.0;
+    }
+    let (nx, ny) = cells(cell);
     if nx == 0 || ny == 0 {
         return;
     }
