@@ -19,6 +19,7 @@
 //! - [`agent`]: the `Agent` trait, the route planner giving target points and commands.
 //! - [`sim`]: one episode, tick by tick: SUMO, world snapshot, agent, vehicle model.
 //! - [`dataset`]: the training-data log (frames of the expert's drives) and reading it.
+//! - [`train`]: training samples from the logs (sensors re-rendered, augmented).
 //! - [`eval`]: leaderboard 1.0 criteria, penalties, scores, results.json and summary.md;
 //!   the batch runner (jobs, resume, shards) and scenario regression.
 //! - [`plot`]: a PNG per route: the map, the route, the driven path, the infractions.
@@ -46,5 +47,6 @@ pub mod scenario;
 pub mod sensors;
 pub mod sim;
 pub mod traci;
+pub mod train;
 pub mod units;
 pub mod world;

@@ -107,6 +107,42 @@ fn collected_frames_render_to_the_logged_bytes() {
         assert!(frames.iter().all(|f| f.waypoints.len() == 4));
     }
 
+    // Training samples: ground-truth waypoints are the ego's next four logged
+    // positions in its frame; moving the ego (augmentation) keeps their distances.
+    let cfg = tat_sumo::train::SampleConfig {
+        image_px: 64,
+        bev_px: 64,
+        augment_prob: 1.0,
+        validation_share: 0.0,
+        ..Default::default()
+    };
+    let set = tat_sumo::train::SampleSet::open(&[out.clone()], tat_sumo::train::Split::Train, &cfg)
+        .unwrap();
+    assert_eq!(
+        set.len(),
+        ds.len() - 2 * 4,
+        "all but the last four frames of each route"
+    );
+    let frames0 = ds.route_frames(0).unwrap();
+    let s0 = set.sample(0, None);
+    assert_eq!(s0.image.len(), 3 * 64 * 64);
+    assert_eq!(s0.bev.len(), 2 * 64 * 64);
+    let ego = frames0[0].world.ego.pose;
+    for (j, w) in s0.waypoints.iter().enumerate() {
+        let want = ego.world_to_ego(frames0[j + 1].world.ego.pose.position());
+        assert!((w[0] as f64 - want.x).abs() < 1e-4 && (w[1] as f64 - want.y).abs() < 1e-4);
+    }
+    assert!((s0.target[0] as f64 - frames0[0].target.x).abs() < 1e-4);
+    let moved = set.sample(0, Some(7));
+    assert_ne!(moved.image, s0.image, "a moved ego sees something else");
+    let far = |w: &[[f32; 2]; 4]| {
+        let d = |p: [f32; 2], q: [f32; 2]| (p[0] - q[0]).hypot(p[1] - q[1]);
+        (d(w[0], w[1]), d(w[1], w[2]), d(w[2], w[3]))
+    };
+    let (a, b) = (far(&moved.waypoints), far(&s0.waypoints));
+    assert!((a.0 - b.0).abs() < 1e-3 && (a.1 - b.1).abs() < 1e-3 && (a.2 - b.2).abs() < 1e-3);
+    assert_eq!(set.sample(0, Some(7)), moved, "seeded");
+
     // `dataset render` writes the tensors and agrees with the log.
     let pics = tmp.path().join("frame3");
     let r = tat_sumo()

@@ -1,0 +1,252 @@
+//! Training samples from logged frames: the sensors rendered on the fly at the
+//! model's input size, the target point, and the ground-truth waypoints — the ego's
+//! own positions 0.5, 1.0, 1.5 and 2.0 s later (the next four logged frames), in the
+//! frame's ego frame, as Transfuser trains.
+//!
+//! Augmentation moves the ego before rendering (a seeded turn about its centre and a
+//! sideways shift); the target and the waypoints are re-expressed in the moved ego's
+//! frame, so the sample stays true to what the expert did.
+//!
+//! The rig is the dataset's, scaled to the model's input: the camera keeps its field
+//! of view (focal length scaled with the image), the BEV keeps its 32 m × 32 m
+//! (pixels per metre scaled). Frames: ego frame x forward, y left, metres.
+
+use crate::agent::route_planner::RoadOption;
+use crate::dataset::{Dataset, DatasetError, Frame, FRAME_SENSORS};
+use crate::geom::{Point2, Pose2};
+use crate::sensors::{Sensing, SensorRig};
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use serde::{Deserialize, Serialize};
+use std::collections::BTreeMap;
+use std::path::PathBuf;
+use std::sync::Arc;
+
+/// ImageNet mean and standard deviation per RGB channel (TAT.md: the camera input is
+/// normalised with them).
+pub const IMAGENET_MEAN: [f32; 3] = [0.485, 0.456, 0.406];
+pub const IMAGENET_STD: [f32; 3] = [0.229, 0.224, 0.225];
+/// Waypoints predicted (Z).
+pub const WAYPOINTS: usize = 4;
+
+/// How samples are made.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct SampleConfig {
+    /// Camera image side, pixels.
+    pub image_px: u32,
+    /// BEV side, pixels (covering the rig's 32 m × 32 m).
+    pub bev_px: u32,
+    /// Share of training samples that are moved before rendering.
+    pub augment_prob: f64,
+    /// Largest turn and sideways shift of a moved sample, degrees and metres.
+    pub augment_max_rotation_deg: f64,
+    pub augment_max_shift_m: f64,
+    /// Routes whose hash falls in this share go to validation.
+    pub validation_share: f64,
+}
+
+impl Default for SampleConfig {
+    fn default() -> Self {
+        SampleConfig {
+            image_px: 256,
+            bev_px: 256,
+            augment_prob: 0.5,
+            augment_max_rotation_deg: 10.0,
+            augment_max_shift_m: 1.0,
+            validation_share: 0.1,
+        }
+    }
+}
+
+/// One sample, in the model's layouts.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Sample {
+    /// 3 × H × W, ImageNet-normalised RGB.
+    pub image: Vec<f32>,
+    /// 2 × H × W histogram.
+    pub bev: Vec<f32>,
+    /// Ego frame, metres.
+    pub target: [f32; 2],
+    pub waypoints: [[f32; 2]; WAYPOINTS],
+    pub command: RoadOption,
+    /// m/s (CILRS's input; TAT has none).
+    pub speed: f32,
+}
+
+/// Which part of the data.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Split {
+    Train,
+    Validation,
+}
+
+/// A usable frame: one with four later frames of the same route 0.5 s apart.
+#[derive(Clone, Debug)]
+struct Item {
+    frame: Frame,
+    future: [Point2; WAYPOINTS],
+    net: String,
+}
+
+/// Frames of one or more datasets, split by route, rendered on demand.
+pub struct SampleSet {
+    items: Vec<Item>,
+    sensing: BTreeMap<String, Arc<Sensing>>,
+    rig: SensorRig,
+    cfg: SampleConfig,
+}
+
+/// The dataset rig scaled to the model's input sizes.
+pub fn scaled_rig(rig: &SensorRig, cfg: &SampleConfig) -> SensorRig {
+    let mut r = rig.clone();
+    let scale = cfg.image_px as f64 / rig.camera.width.max(1) as f64;
+    r.camera.focal_px = rig.camera.focal_px * scale;
+    r.camera.width = cfg.image_px;
+    r.camera.height = (rig.camera.height as f64 * scale).round() as u32;
+    let (rows, _) = rig.bev.shape();
+    r.bev.pixels_per_meter = rig.bev.pixels_per_meter * cfg.bev_px as f64 / rows.max(1) as f64;
+    r
+}
+
+/// Whether a route goes to validation: a stable hash of its file and id.
+fn is_validation(routes_file: &str, route_id: &str, share: f64) -> bool {
+    let h = crate::sensors::Fnv1a::of(&format!("{routes_file}#{route_id}"));
+    ((h % 10_000) as f64) < share * 10_000.0
+}
+
+impl SampleSet {
+    /// The `split` of the frames in `dirs` (all datasets must share one rig).
+    pub fn open(
+        dirs: &[PathBuf],
+        split: Split,
+        cfg: &SampleConfig,
+    ) -> Result<SampleSet, DatasetError> {
+        let mut items = Vec::new();
+        let mut sensing = BTreeMap::new();
+        let mut rig = None;
+        for dir in dirs {
+            let ds = Dataset::open(dir)?;
+            let this_rig = scaled_rig(&ds.index.rig, cfg);
+            if rig.is_none() {
+                rig = Some(this_rig.clone());
+            }
+            for (i, r) in ds.index.routes.iter().enumerate() {
+                let val = is_validation(&r.routes_file, &r.route_id, cfg.validation_share);
+                if val != (split == Split::Validation) {
+                    continue;
+                }
+                let key = format!("{}#{}", dir.display(), r.net);
+                if !sensing.contains_key(&key) {
+                    let net = crate::net::Net::from_file(ds.net_path(i))?;
+                    sensing.insert(
+                        key.clone(),
+                        Arc::new(Sensing::new(&net, &ds.index.scene, this_rig.clone())),
+                    );
+                }
+                let frames = ds.route_frames(i)?;
+                let step = ds.index.frame_every_ticks;
+                for (k, f) in frames.iter().enumerate() {
+                    let later = &frames[k + 1..frames.len().min(k + 1 + WAYPOINTS)];
+                    if later.len() < WAYPOINTS
+                        || later
+                            .iter()
+                            .enumerate()
+                            .any(|(j, g)| g.tick != f.tick + step * (j as u64 + 1))
+                    {
+                        continue;
+                    }
+                    let mut future = [Point2::origin(); WAYPOINTS];
+                    for (j, g) in later.iter().enumerate() {
+                        future[j] = g.world.ego.pose.position();
+                    }
+                    items.push(Item {
+                        frame: f.clone(),
+                        future,
+                        net: key.clone(),
+                    });
+                }
+            }
+        }
+        Ok(SampleSet {
+            items,
+            sensing,
+            rig: rig.unwrap_or_default(),
+            cfg: cfg.clone(),
+        })
+    }
+
+    pub fn len(&self) -> usize {
+        self.items.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.items.is_empty()
+    }
+
+    /// The rig samples are rendered with.
+    pub fn rig(&self) -> &SensorRig {
+        &self.rig
+    }
+
+    /// Sample `i`; `augment_seed` moves the ego (seeded) when `Some`.
+    pub fn sample(&self, i: usize, augment_seed: Option<u64>) -> Sample {
+        let item = &self.items[i % self.items.len().max(1)];
+        let f = &item.frame;
+        let original = f.world.ego.pose;
+        let mut pose = original;
+        if let Some(seed) = augment_seed {
+            let mut rng = ChaCha8Rng::seed_from_u64(seed);
+            if rng.gen_bool(self.cfg.augment_prob.clamp(0.0, 1.0)) {
+                let rot = self.cfg.augment_max_rotation_deg.to_radians();
+                let shift = self.cfg.augment_max_shift_m;
+                let dyaw = if rot > 0.0 {
+                    rng.gen_range(-rot..=rot)
+                } else {
+                    0.0
+                };
+                let dy = if shift > 0.0 {
+                    rng.gen_range(-shift..=shift)
+                } else {
+                    0.0
+                };
+                let p = original.ego_to_world(Point2::new(0.0, dy));
+                pose = Pose2::new(p.x, p.y, original.yaw + dyaw);
+            }
+        }
+        let mut world = f.world.clone();
+        world.ego.pose = pose;
+        let sensing = &self.sensing[&item.net];
+        let obs = sensing.observe(&world, FRAME_SENSORS, f.sensor_seed);
+        let cam = obs.camera.expect("camera asked for");
+        let n = (cam.width * cam.height) as usize;
+        let mut image = vec![0f32; 3 * n];
+        for (p, px) in cam.rgb.chunks_exact(3).enumerate() {
+            for c in 0..3 {
+                image[c * n + p] = (px[c] as f32 / 255.0 - IMAGENET_MEAN[c]) / IMAGENET_STD[c];
+            }
+        }
+        let bev = obs.bev.expect("lidar asked for").data;
+        let target_world = original.ego_to_world(f.target);
+        let t = pose.world_to_ego(target_world);
+        let mut waypoints = [[0f32; 2]; WAYPOINTS];
+        for (w, p) in waypoints.iter_mut().zip(&item.future) {
+            let e = pose.world_to_ego(*p);
+            *w = [e.x as f32, e.y as f32];
+        }
+        Sample {
+            image,
+            bev,
+            target: [t.x as f32, t.y as f32],
+            waypoints,
+            command: f.command,
+            speed: f.world.ego.speed as f32,
+        }
+    }
+
+    /// Route id and tick of sample `i` (for reports).
+    pub fn describe(&self, i: usize) -> (String, u64) {
+        let f = &self.items[i].frame;
+        (f.route_id.clone(), f.tick)
+    }
+}
