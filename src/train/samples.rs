@@ -22,10 +22,6 @@ use std::collections::BTreeMap;
 use std::path::PathBuf;
 use std::sync::Arc;
 
-/// ImageNet mean and standard deviation per RGB channel (TAT.md: the camera input is
-/// normalised with them).
-pub const IMAGENET_MEAN: [f32; 3] = [0.485, 0.456, 0.406];
-pub const IMAGENET_STD: [f32; 3] = [0.229, 0.224, 0.225];
 /// Waypoints predicted (Z).
 pub const WAYPOINTS: usize = 4;
 
@@ -62,7 +58,7 @@ impl Default for SampleConfig {
 /// One sample, in the model's layouts.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Sample {
-    /// 3 × H × W, ImageNet-normalised RGB.
+    /// 3 × H × W RGB in [0, 1] (the model normalises with ImageNet's statistics).
     pub image: Vec<f32>,
     /// 2 × H × W histogram.
     pub bev: Vec<f32>,
@@ -223,7 +219,7 @@ impl SampleSet {
         let mut image = vec![0f32; 3 * n];
         for (p, px) in cam.rgb.chunks_exact(3).enumerate() {
             for c in 0..3 {
-                image[c * n + p] = (px[c] as f32 / 255.0 - IMAGENET_MEAN[c]) / IMAGENET_STD[c];
+                image[c * n + p] = px[c] as f32 / 255.0;
             }
         }
         let bev = obs.bev.expect("lidar asked for").data;
