@@ -16,6 +16,8 @@
 //! - [`sensors`]: the static 3-D scene of a net, ray-cast LiDAR and its BEV
 //!   histogram, the front camera, a top-down view for people.
 //! - [`control`]: Transfuser's PID waypoint controller; the kinematic bicycle model.
+//! - [`model`]: the driving models in candle (ResNet trunks, Transfuser fusion, the TAT
+//!   decoder, GRU and CILRS baselines), their configs and safetensors I/O.
 //! - [`agent`]: the `Agent` trait, the route planner giving target points and commands.
 //! - [`sim`]: one episode, tick by tick: SUMO, world snapshot, agent, vehicle model.
 //! - [`eval`]: leaderboard 1.0 criteria, penalties, scores, results.json and summary.md;
@@ -36,6 +38,7 @@ pub mod cli;
 pub mod control;
 pub mod eval;
 pub mod geom;
+pub mod model;
 pub mod net;
 pub mod plot;
 pub mod provision;
