@@ -4,7 +4,7 @@
 //! - [`ModelConfig::paper`]: every size as TAT.md gives it (256×256 inputs, image
 //!   ResNet34 + LiDAR ResNet18, GPT fusion 8 layers / 4 heads at four scales on 8×8
 //!   anchors, d_model 512, a 4-layer / 8-head decoder, Z = 4). About 24 GFLOP a
-//!   sample (see `flops`): 14 in the two trunks, 9 in
+//!   sample ([`forward_flops`](super::forward_flops)): 14 in the two trunks, 9 in
 //!   the fusion transformers. Not trainable on a laptop CPU.
 //! - [`ModelConfig::compact`]: the same graph at 128×128 with a quarter of the widths
 //!   (base width 16, d_model 128), 4×4 anchors (the 8×8 of the paper scaled with the

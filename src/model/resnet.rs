@@ -1,0 +1,289 @@
+//! ResNet18/34 trunks (He et al. 2016, <https://arxiv.org/abs/1512.03385>) for any
+//! input channel count, giving the output of every stage, with no final pool or fc.
+//!
+//! Parameter names are torchvision's (`conv1`, `bn1`, `layer1.0.conv1`, …,
+//! `layer2.0.downsample.0` / `.1`), so a torchvision state dict, minus `fc.*`,
+//! loads by name; so is the initialisation (Kaiming-normal, fan-out, for convolutions;
+//! batch norms at weight 1, bias 0). candle's own `resnet.rs` pools, and hard-codes
+//! three input channels, which the 2-channel LiDAR trunk cannot use.
+//!
+//! Maps are `[B, C, H, W]`. The stem (7×7 conv, stride 2; 3×3 max-pool, stride 2)
+//! divides the resolution by 4, stages 2–4 by 2 more each: a 256×256 input gives
+//! stage maps of 64², 32², 16², 8² with `w, 2w, 4w, 8w` channels (`w` = base width,
+//! 64 in torchvision).
+
+use candle_core::{Module, ModuleT, Result, Tensor};
+use candle_nn::{BatchNorm, Conv2d, Conv2dConfig, Init, VarBuilder};
+
+use super::layers::NORM_EPS;
+
+/// torchvision's convolution init: `kaiming_normal_(mode="fan_out", nonlinearity="relu")`.
+const CONV_INIT: Init = Init::Kaiming {
+    dist: candle_nn::init::NormalOrUniform::Normal,
+    fan: candle_nn::init::FanInOut::FanOut,
+    non_linearity: candle_nn::init::NonLinearity::ReLU,
+};
+
+fn conv(
+    c_in: usize,
+    c_out: usize,
+    kernel: usize,
+    stride: usize,
+    padding: usize,
+    vb: VarBuilder,
+) -> Result<Conv2d> {
+    let weight = vb.get_with_hints((c_out, c_in, kernel, kernel), "weight", CONV_INIT)?;
+    let cfg = Conv2dConfig {
+        padding,
+        stride,
+        ..Default::default()
+    };
+    Ok(Conv2d::new(weight, None, cfg))
+}
+
+fn batch_norm(c: usize, vb: VarBuilder) -> Result<BatchNorm> {
+    // candle's batch norm keeps running statistics as variables of the store, so they
+    // are saved and loaded with the weights (PyTorch's `running_mean`/`running_var`).
+    candle_nn::batch_norm(c, NORM_EPS, vb)
+}
+
+/// torchvision's `BasicBlock`: two 3×3 convolutions with a shortcut.
+#[derive(Clone, Debug)]
+struct BasicBlock {
+    conv1: Conv2d,
+    bn1: BatchNorm,
+    conv2: Conv2d,
+    bn2: BatchNorm,
+    downsample: Option<(Conv2d, BatchNorm)>,
+}
+
+impl BasicBlock {
+    fn new(c_in: usize, c_out: usize, stride: usize, vb: VarBuilder) -> Result<Self> {
+        let downsample = if stride != 1 || c_in != c_out {
+            let vb = vb.pp("downsample");
+            Some((
+                conv(c_in, c_out, 1, stride, 0, vb.pp(0))?,
+                batch_norm(c_out, vb.pp(1))?,
+            ))
+        } else {
+            None
+        };
+        Ok(Self {
+            conv1: conv(c_in, c_out, 3, stride, 1, vb.pp("conv1"))?,
+            bn1: batch_norm(c_out, vb.pp("bn1"))?,
+            conv2: conv(c_out, c_out, 3, 1, 1, vb.pp("conv2"))?,
+            bn2: batch_norm(c_out, vb.pp("bn2"))?,
+            downsample,
+        })
+    }
+
+    fn forward_t(&self, xs: &Tensor, train: bool) -> Result<Tensor> {
+        let ys = self.conv1.forward(xs)?;
+        let ys = self.bn1.forward_t(&ys, train)?.relu()?;
+        let ys = self.conv2.forward(&ys)?;
+        let ys = self.bn2.forward_t(&ys, train)?;
+        let shortcut = match &self.downsample {
+            Some((c, bn)) => bn.forward_t(&c.forward(xs)?, train)?,
+            None => xs.clone(),
+        };
+        (ys + shortcut)?.relu()
+    }
+}
+
+/// Blocks per stage of the BasicBlock ResNets.
+pub(crate) fn blocks_per_stage(depth: usize) -> Option<[usize; 4]> {
+    match depth {
+        18 => Some([2, 2, 2, 2]),
+        34 => Some([3, 4, 6, 3]),
+        _ => None,
+    }
+}
+
+/// A ResNet18/34 trunk: stem plus four stages, each callable on its own so that a
+/// caller (the Transfuser backbone) can act between stages.
+#[derive(Clone, Debug)]
+pub struct ResNet {
+    conv1: Conv2d,
+    bn1: BatchNorm,
+    layers: [Vec<BasicBlock>; 4],
+}
+
+impl ResNet {
+    /// A trunk of `depth` 18 or 34 with `in_channels` input channels and stage
+    /// widths `base_width · (1, 2, 4, 8)`.
+    pub fn new(
+        depth: usize,
+        in_channels: usize,
+        base_width: usize,
+        vb: VarBuilder,
+    ) -> Result<Self> {
+        let Some(blocks) = blocks_per_stage(depth) else {
+            candle_core::bail!("ResNet depth {depth} is not 18 or 34")
+        };
+        let mut c_in = base_width;
+        let mut stage = |i: usize| -> Result<Vec<BasicBlock>> {
+            let c_out = base_width << i;
+            let vb = vb.pp(format!("layer{}", i + 1));
+            let blocks = (0..blocks[i])
+                .map(|j| {
+                    let stride = if i > 0 && j == 0 { 2 } else { 1 };
+                    BasicBlock::new(if j == 0 { c_in } else { c_out }, c_out, stride, vb.pp(j))
+                })
+                .collect::<Result<Vec<_>>>()?;
+            c_in = c_out;
+            Ok(blocks)
+        };
+        let layers = [stage(0)?, stage(1)?, stage(2)?, stage(3)?];
+        Ok(Self {
+            conv1: conv(in_channels, base_width, 7, 2, 3, vb.pp("conv1"))?,
+            bn1: batch_norm(base_width, vb.pp("bn1"))?,
+            layers,
+        })
+    }
+
+    /// conv1, bn1, ReLU, 3×3/2 max-pool: `[B, c_in, H, W]` → `[B, w, H/4, W/4]`.
+    pub fn stem(&self, xs: &Tensor, train: bool) -> Result<Tensor> {
+        let xs = self.conv1.forward(xs)?;
+        let xs = self.bn1.forward_t(&xs, train)?.relu()?;
+        max_pool_3x3_s2_p1_nonneg(&xs)
+    }
+
+    /// Stage `i` (0-based: torchvision's `layer{i+1}`).
+    pub fn stage(&self, i: usize, xs: &Tensor, train: bool) -> Result<Tensor> {
+        let Some(blocks) = self.layers.get(i) else {
+            candle_core::bail!("ResNet has 4 stages, asked for stage {i}")
+        };
+        blocks
+            .iter()
+            .try_fold(xs.clone(), |xs, block| block.forward_t(&xs, train))
+    }
+
+    /// The four stages' outputs.
+    pub fn forward_stages(&self, xs: &Tensor, train: bool) -> Result<[Tensor; 4]> {
+        let s0 = self.stage(0, &self.stem(xs, train)?, train)?;
+        let s1 = self.stage(1, &s0, train)?;
+        let s2 = self.stage(2, &s1, train)?;
+        let s3 = self.stage(3, &s2, train)?;
+        Ok([s0, s1, s2, s3])
+    }
+}
+
+/// `nn.MaxPool2d(kernel_size=3, stride=2, padding=1)` for inputs that are ≥ 0.
+///
+/// candle's `max_pool2d` has no padding and its backward needs kernel = stride, so
+/// this is built from differentiable ops: pad, then take the maximum of the three
+/// row offsets and then of the three column offsets (a 3×3 max is separable). The
+/// pad is zeros instead of PyTorch's −∞, which gives the same result because the
+/// stem's max-pool always follows a ReLU.
+fn max_pool_3x3_s2_p1_nonneg(xs: &Tensor) -> Result<Tensor> {
+    let xs = max_3_s2_p1_along(xs, 2)?;
+    max_3_s2_p1_along(&xs, 3)
+}
+
+/// Window-3, stride-2, pad-1 max along `dim` (2 or 3) of a `[B, C, H, W]` tensor.
+fn max_3_s2_p1_along(xs: &Tensor, dim: usize) -> Result<Tensor> {
+    let n = xs.dim(dim)?;
+    let out = (n.max(1) - 1) / 2 + 1;
+    // Offsets 0, 1, 2 each take `out` elements 2 apart from the padded axis; reading
+    // them as `[out, 2]` pairs and keeping the first needs 2·out + 2 padded elements.
+    let padded = xs.pad_with_zeros(dim, 1, 2 * out + 1 - n)?;
+    let mut dims = padded.dims().to_vec();
+    let mut best: Option<Tensor> = None;
+    for offset in 0..3 {
+        let taken = padded.narrow(dim, offset, 2 * out)?;
+        dims[dim] = out;
+        let mut pairs = dims.clone();
+        pairs.insert(dim + 1, 2);
+        let every_second = taken
+            .reshape(pairs)?
+            .narrow(dim + 1, 0, 1)?
+            .squeeze(dim + 1)?;
+        best = Some(match best {
+            Some(b) => b.maximum(&every_second)?,
+            None => every_second,
+        });
+    }
+    best.ok_or_else(|| candle_core::Error::Msg("empty max-pool window".into()))
+}
+
+#[cfg(test)]
+mod tests {
+    use candle_core::{DType, Device, Var};
+    use candle_nn::VarMap;
+
+    use super::*;
+
+    #[test]
+    fn max_pool_matches_candle_and_torch_sizes() {
+        let dev = Device::Cpu;
+        for (h, w) in [(8, 8), (7, 9), (5, 6)] {
+            let xs = Tensor::rand(0f32, 1f32, (2, 3, h, w), &dev).unwrap();
+            let ours = max_pool_3x3_s2_p1_nonneg(&xs).unwrap();
+            // Reference: pad with zeros (exact for ≥ 0 input), then candle's unpadded pool.
+            let padded = xs
+                .pad_with_zeros(2, 1, 1)
+                .unwrap()
+                .pad_with_zeros(3, 1, 1)
+                .unwrap();
+            let reference = padded.max_pool2d_with_stride(3, 2).unwrap();
+            assert_eq!(ours.dims(), reference.dims(), "{h}×{w}");
+            assert_eq!(ours.dims()[2..], [(h - 1) / 2 + 1, (w - 1) / 2 + 1]);
+            let diff = (ours - reference)
+                .unwrap()
+                .abs()
+                .unwrap()
+                .max_all()
+                .unwrap();
+            assert_eq!(diff.to_scalar::<f32>().unwrap(), 0.0);
+        }
+        // And it can be trained through.
+        let x = Var::rand(0f32, 1f32, (1, 1, 6, 6), &dev).unwrap();
+        let y = max_pool_3x3_s2_p1_nonneg(x.as_tensor()).unwrap();
+        let g = y.sum_all().unwrap().backward().unwrap();
+        let gx = g.get(x.as_tensor()).unwrap().sum_all().unwrap();
+        assert!(gx.to_scalar::<f32>().unwrap() >= 9.0);
+    }
+
+    #[test]
+    fn trunks_have_torchvision_names_and_stage_shapes() {
+        let dev = Device::Cpu;
+        for (depth, params) in [(18usize, 11_176_512usize), (34, 21_284_672)] {
+            let varmap = VarMap::new();
+            let vb = VarBuilder::from_varmap(&varmap, DType::F32, &dev);
+            // Full width at first, only to count parameters against torchvision
+            // (resnet18: 11,689,512 − fc 513,000; resnet34: 21,797,672 − 513,000).
+            ResNet::new(depth, 3, 64, vb).unwrap();
+            let data = varmap.data().lock().unwrap();
+            let count: usize = data
+                .iter()
+                .filter(|(k, _)| !k.ends_with("running_mean") && !k.ends_with("running_var"))
+                .map(|(_, v)| v.elem_count())
+                .sum();
+            assert_eq!(count, params, "resnet{depth}");
+            for key in [
+                "conv1.weight",
+                "bn1.running_var",
+                "layer1.0.conv1.weight",
+                "layer2.0.downsample.0.weight",
+                "layer2.0.downsample.1.bias",
+                "layer4.1.bn2.weight",
+            ] {
+                assert!(data.contains_key(key), "resnet{depth} lacks {key}");
+            }
+            assert!(!data.contains_key("layer1.0.downsample.0.weight"));
+        }
+        let varmap = VarMap::new();
+        let vb = VarBuilder::from_varmap(&varmap, DType::F32, &dev);
+        let net = ResNet::new(18, 2, 4, vb).unwrap();
+        let xs = Tensor::rand(0f32, 1f32, (2, 2, 64, 96), &dev).unwrap();
+        for train in [true, false] {
+            let stages = net.forward_stages(&xs, train).unwrap();
+            let dims: Vec<_> = stages.iter().map(|s| s.dims().to_vec()).collect();
+            assert_eq!(
+                dims,
+                [[2, 4, 16, 24], [2, 8, 8, 12], [2, 16, 4, 6], [2, 32, 2, 3]]
+            );
+        }
+        assert!(ResNet::new(50, 3, 4, VarBuilder::zeros(DType::F32, &dev)).is_err());
+    }
+}
