@@ -116,8 +116,12 @@ fn collected_frames_render_to_the_logged_bytes() {
         validation_share: 0.0,
         ..Default::default()
     };
-    let set = tat_sumo::train::SampleSet::open(&[out.clone()], tat_sumo::train::Split::Train, &cfg)
-        .unwrap();
+    let set = tat_sumo::train::SampleSet::open(
+        std::slice::from_ref(&out),
+        tat_sumo::train::Split::Train,
+        &cfg,
+    )
+    .unwrap();
     assert_eq!(
         set.len(),
         ds.len() - 2 * 4,

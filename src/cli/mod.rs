@@ -6,6 +6,7 @@ pub mod data;
 pub mod drive;
 pub mod net;
 pub mod routes;
+pub mod train;
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
@@ -32,6 +33,8 @@ pub enum Command {
     Collect(data::CollectArgs),
     /// Logged datasets: re-create a frame's sensors (`dataset render`, `dataset verify`), count (`dataset stats`).
     Dataset(data::DatasetArgs),
+    /// Train a driving model (TAT, GRU, CILRS) on collected datasets.
+    Train(train::TrainArgs),
     /// Questions about a road network (`net info`).
     Net(net::NetArgs),
     /// Route files: generate (`routes gen`) and check (`routes check`).
@@ -49,6 +52,7 @@ pub fn run(cli: Cli) -> anyhow::Result<ExitCode> {
         Command::Regress(args) => drive::regress(args),
         Command::Collect(args) => data::collect(args),
         Command::Dataset(args) => data::dataset(args),
+        Command::Train(args) => train::run(args),
         Command::Net(args) => net::run(args),
         Command::Routes(args) => routes::run(args),
         Command::Bench(args) => bench::run(args),

@@ -1,6 +1,10 @@
 //! Training: samples rendered on the fly from logged frames ([`samples`]), with
-//! augmentation; the training loop over the `model` comes with it.
+//! augmentation; the training loop over a [`model`](crate::model) ([`trainer`]); the
+//! loss curve ([`curve`]).
 
+pub mod curve;
 pub mod samples;
+pub mod trainer;
 
 pub use samples::{Sample, SampleConfig, SampleSet, Split};
+pub use trainer::{train, EpochRow, TrainConfig, TrainError, WaypointLoss};

@@ -68,6 +68,9 @@ pub struct Sample {
     pub command: RoadOption,
     /// m/s (CILRS's input; TAT has none).
     pub speed: f32,
+    /// The expert's control as CILRS predicts it: CARLA's steer (positive right),
+    /// throttle, brake (0 or 1).
+    pub control: [f32; 3],
 }
 
 /// Which part of the data.
@@ -237,6 +240,11 @@ impl SampleSet {
             waypoints,
             command: f.command,
             speed: f.world.ego.speed as f32,
+            control: [
+                -f.control.steer as f32,
+                f.control.throttle as f32,
+                f32::from(u8::from(f.control.brake)),
+            ],
         }
     }
 

@@ -1,0 +1,114 @@
+//! `tat-sumo train`: train a driving model on collected datasets.
+
+use crate::model::config::{BackboneKind, DecoderKind};
+use crate::model::ModelConfig;
+use crate::train::{train, TrainConfig, WaypointLoss};
+use anyhow::Context;
+use clap::Args;
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+#[derive(Debug, Args)]
+pub struct TrainArgs {
+    /// Dataset folders written by `tat-sumo collect`.
+    #[arg(long, required = true, num_args = 1..)]
+    pub data: Vec<PathBuf>,
+    #[arg(long)]
+    pub out: PathBuf,
+    /// Model sizes: `compact` (trains on CPUs) or `paper`.
+    #[arg(long, default_value = "compact")]
+    pub preset: String,
+    /// tat-ct | tat-rt | tet | gru | cilrs
+    #[arg(long, default_value = "tat-ct")]
+    pub decoder: String,
+    /// transfuser | resnet34
+    #[arg(long, default_value = "transfuser")]
+    pub backbone: String,
+    #[arg(long, default_value_t = 20)]
+    pub epochs: usize,
+    #[arg(long, default_value_t = 16)]
+    pub batch_size: usize,
+    #[arg(long, default_value_t = 1e-4)]
+    pub lr: f64,
+    /// l2 (TAT.md) | l1 (Transfuser); default: l1 for gru, l2 otherwise.
+    #[arg(long)]
+    pub loss: Option<String>,
+    #[arg(long, default_value_t = 0)]
+    pub seed: u64,
+    /// Training samples drawn per epoch (default: all).
+    #[arg(long)]
+    pub max_train_samples: Option<usize>,
+    /// Validation samples (default: all).
+    #[arg(long)]
+    pub max_val_samples: Option<usize>,
+    /// Continue from OUT/checkpoint.json.
+    #[arg(long)]
+    pub resume: bool,
+    /// No progress bar.
+    #[arg(long)]
+    pub quiet: bool,
+}
+
+fn parse<T: serde::de::DeserializeOwned>(
+    flag: &str,
+    value: &str,
+    choices: &str,
+) -> anyhow::Result<T> {
+    serde_json::from_value(serde_json::Value::String(value.to_string()))
+        .map_err(|_| anyhow::anyhow!("--{flag} {value}: expected one of {choices}"))
+}
+
+pub fn run(args: TrainArgs) -> anyhow::Result<ExitCode> {
+    let decoder: DecoderKind = parse("decoder", &args.decoder, "tat-ct, tat-rt, tet, gru, cilrs")?;
+    let backbone: BackboneKind = parse("backbone", &args.backbone, "transfuser, resnet34")?;
+    let model = ModelConfig::preset(&args.preset)
+        .with_context(|| format!("--preset {}", args.preset))?
+        .with_decoder(decoder)
+        .with_backbone(backbone);
+    model.validate().context("the model config")?;
+    let mut cfg = TrainConfig::for_model(&model);
+    cfg.epochs = args.epochs;
+    cfg.batch_size = args.batch_size;
+    cfg.lr = args.lr;
+    cfg.seed = args.seed;
+    cfg.max_train_samples = args.max_train_samples;
+    cfg.max_val_samples = args.max_val_samples;
+    if let Some(l) = &args.loss {
+        cfg.loss = parse::<WaypointLoss>("loss", l, "l2, l1")?;
+    }
+    anyhow::ensure!(
+        args.epochs > 0 && args.batch_size > 0,
+        "--epochs and --batch-size must be positive"
+    );
+    let flops = crate::model::forward_flops(&model);
+    eprintln!(
+        "training {} ({} preset, {} backbone): {:.3} GFLOP per sample forward; {} epochs, batch {}, into {}",
+        args.decoder,
+        args.preset,
+        args.backbone,
+        flops.total() as f64 / 1e9,
+        cfg.epochs,
+        cfg.batch_size,
+        args.out.display()
+    );
+    let rows = train(
+        &model,
+        &cfg,
+        &args.data,
+        &args.out,
+        args.resume,
+        !args.quiet,
+    )?;
+    if let Some(last) = rows.last() {
+        println!(
+            "epoch {}: train loss {:.4}, val loss {:.4}, ADE {:.3} m, FDE {:.3} m; model in {}",
+            last.epoch,
+            last.train_loss,
+            last.val_loss,
+            last.val_ade,
+            last.val_fde,
+            args.out.display()
+        );
+    }
+    Ok(ExitCode::SUCCESS)
+}

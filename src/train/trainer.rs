@@ -1,0 +1,484 @@
+//! The training loop (Transfuser's `train.py` Engine, TAT.md's "Training"): AdamW,
+//! the learning rate cut tenfold at 40 % and 70 % of the epochs, the paper's loss
+//! (Σ_t ‖w_t − w_t^gt‖₂, mean over the batch) or Transfuser's L1, a validation split
+//! by route with ADE/FDE each epoch, and everything a run needs to be read and
+//! continued: `metrics.csv`, `loss.png`, `train.json` (the run's settings),
+//! `config.json` + `model.safetensors` after every epoch (and the best by validation
+//! ADE in `best/`), `checkpoint.json` (what `--resume` continues from).
+//!
+//! Samples are rendered on the fly by a second thread while the model trains on the
+//! previous batch. Units: waypoints in metres, ego frame.
+
+use super::samples::{Sample, SampleConfig, SampleSet, Split, WAYPOINTS};
+use crate::model::config::DecoderKind;
+use crate::model::weights::{load_weights, save};
+use crate::model::{DrivingModel, Mode, ModelConfig, ModelError, ModelInputs, Prediction};
+use candle_core::{DType, Device, Tensor};
+use candle_nn::{AdamW, Optimizer, ParamsAdamW};
+use rand::seq::SliceRandom;
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+use serde::{Deserialize, Serialize};
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+/// Which waypoint loss.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum WaypointLoss {
+    /// TAT.md: Σ_t ‖w_t − w_t^gt‖₂ (the norm, not squared), mean over the batch.
+    L2,
+    /// Transfuser's: mean absolute error over waypoints and coordinates.
+    L1,
+}
+
+/// A training run's settings (written to `train.json`).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TrainConfig {
+    pub epochs: usize,
+    pub batch_size: usize,
+    /// AdamW.
+    pub lr: f64,
+    pub weight_decay: f64,
+    /// The learning rate is multiplied by `lr_factor` at each of these shares of the
+    /// epochs.
+    pub lr_drops: Vec<f64>,
+    pub lr_factor: f64,
+    pub loss: WaypointLoss,
+    pub seed: u64,
+    pub samples: SampleConfig,
+    /// At most this many training samples per epoch (drawn anew each epoch), and
+    /// validation samples; `None`: all.
+    pub max_train_samples: Option<usize>,
+    pub max_val_samples: Option<usize>,
+}
+
+impl TrainConfig {
+    /// TAT.md's settings for a model (L1 for the GRU decoder, as Transfuser), with the
+    /// sample sizes the model's inputs need.
+    pub fn for_model(model: &ModelConfig) -> Self {
+        let loss = match model.decoder.kind {
+            DecoderKind::Gru => WaypointLoss::L1,
+            _ => WaypointLoss::L2,
+        };
+        TrainConfig {
+            epochs: 100,
+            batch_size: 16,
+            lr: 1e-4,
+            weight_decay: 0.01,
+            lr_drops: vec![0.4, 0.7],
+            lr_factor: 0.1,
+            loss,
+            seed: 0,
+            samples: SampleConfig {
+                image_px: model.image.width as u32,
+                bev_px: model.lidar.height as u32,
+                ..SampleConfig::default()
+            },
+            max_train_samples: None,
+            max_val_samples: None,
+        }
+    }
+
+    /// The learning rate in `epoch` (0-based): with 100 epochs and drops at 0.4 and
+    /// 0.7, epochs 41 and 71 (1-based) are the first at the lower rates.
+    pub fn lr_at(&self, epoch: usize) -> f64 {
+        let drops = self
+            .lr_drops
+            .iter()
+            .filter(|&&share| epoch as f64 >= share * self.epochs as f64)
+            .count();
+        self.lr * self.lr_factor.powi(drops as i32)
+    }
+}
+
+/// One epoch's line of `metrics.csv`.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct EpochRow {
+    pub epoch: usize,
+    pub lr: f64,
+    pub train_loss: f64,
+    pub val_loss: f64,
+    /// Average and final displacement error on validation, metres.
+    pub val_ade: f64,
+    pub val_fde: f64,
+    pub train_samples_per_s: f64,
+    pub seconds: f64,
+}
+
+/// `checkpoint.json`.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+struct Checkpoint {
+    epochs_done: usize,
+    rows: Vec<EpochRow>,
+    best_val_ade: f64,
+}
+
+/// What stops a training run.
+#[derive(Debug, thiserror::Error)]
+pub enum TrainError {
+    #[error(transparent)]
+    Model(#[from] ModelError),
+    #[error("tensor operation failed")]
+    Candle(#[from] candle_core::Error),
+    #[error(transparent)]
+    Data(#[from] crate::dataset::DatasetError),
+    #[error("{path}")]
+    Io {
+        path: String,
+        source: std::io::Error,
+    },
+    #[error("{0}")]
+    Bad(String),
+}
+
+fn io(path: &Path) -> impl FnOnce(std::io::Error) -> TrainError + '_ {
+    move |source| TrainError::Io {
+        path: path.display().to_string(),
+        source,
+    }
+}
+
+/// A batch as tensors.
+struct Batch {
+    image: Tensor,
+    lidar: Tensor,
+    target: Tensor,
+    waypoints: Tensor,
+    speed: Tensor,
+    command: Tensor,
+    /// CILRS's targets: CARLA steer (positive right), throttle, brake.
+    control: Tensor,
+}
+
+fn batch(samples: &[Sample], device: &Device) -> Result<Batch, candle_core::Error> {
+    let b = samples.len();
+    let side = |len: usize, ch: usize| ((len / ch) as f64).sqrt() as usize;
+    let (ih, bh) = (
+        side(samples[0].image.len(), 3),
+        side(samples[0].bev.len(), 2),
+    );
+    let cat = |f: &dyn Fn(&Sample) -> &[f32]| {
+        samples
+            .iter()
+            .flat_map(|s| f(s).iter().copied())
+            .collect::<Vec<f32>>()
+    };
+    let image = Tensor::from_vec(cat(&|s| &s.image), (b, 3, ih, ih), device)?;
+    let lidar = Tensor::from_vec(cat(&|s| &s.bev), (b, 2, bh, bh), device)?;
+    let target = Tensor::from_vec(
+        samples.iter().flat_map(|s| s.target).collect::<Vec<_>>(),
+        (b, 2),
+        device,
+    )?;
+    let waypoints = Tensor::from_vec(
+        samples
+            .iter()
+            .flat_map(|s| s.waypoints.iter().flatten().copied())
+            .collect::<Vec<_>>(),
+        (b, WAYPOINTS, 2),
+        device,
+    )?;
+    let speed = Tensor::from_vec(
+        samples.iter().map(|s| s.speed).collect::<Vec<_>>(),
+        b,
+        device,
+    )?;
+    // CILRS's branches are RoadOptions 1..=6; "void" drives as lane following.
+    let command = Tensor::from_vec(
+        samples
+            .iter()
+            .map(|s| match s.command.value() {
+                v if (1..=6).contains(&v) => v as f32,
+                _ => 4.0,
+            })
+            .collect::<Vec<_>>(),
+        b,
+        device,
+    )?;
+    let control = Tensor::from_vec(
+        samples.iter().flat_map(|s| s.control).collect::<Vec<_>>(),
+        (b, 3),
+        device,
+    )?;
+    Ok(Batch {
+        image,
+        lidar,
+        target,
+        waypoints,
+        speed,
+        command,
+        control,
+    })
+}
+
+/// The loss of a batch, and the per-sample ADE and FDE sums (metres) when the model
+/// predicts waypoints.
+fn loss_of(
+    model: &DrivingModel,
+    b: &Batch,
+    mode: Mode,
+    loss: WaypointLoss,
+) -> Result<(Tensor, f64, f64), TrainError> {
+    let mut inputs = ModelInputs::new(&b.image)
+        .lidar(&b.lidar)
+        .target(&b.target)
+        .speed(&b.speed)
+        .command(&b.command);
+    if mode == Mode::Train && model.config().decoder.kind == DecoderKind::TatRt {
+        inputs = inputs.teacher(&b.waypoints);
+    }
+    match model.forward(&inputs, mode)? {
+        Prediction::Waypoints(w) => {
+            let diff = (w - &b.waypoints)?;
+            let dist = (diff.sqr()?.sum(2)? + 1e-12)?.sqrt()?; // [B, Z]
+            let n = dist.dim(0)? as f64;
+            let l = match loss {
+                WaypointLoss::L2 => (dist.sum(1)?.sum_all()? / n)?,
+                WaypointLoss::L1 => diff.abs()?.mean_all()?,
+            };
+            let d = dist.to_dtype(DType::F64)?.to_vec2::<f64>()?;
+            let ade: f64 = d
+                .iter()
+                .map(|r| r.iter().sum::<f64>() / r.len() as f64)
+                .sum();
+            let fde: f64 = d.iter().map(|r| r.last().copied().unwrap_or(0.0)).sum();
+            Ok((l, ade, fde))
+        }
+        Prediction::Controls(c) => {
+            let pred =
+                Tensor::stack(&[&c.steer, &c.throttle, &c.brake], 1)?.reshape(b.control.shape())?;
+            let l = (pred - &b.control)?.abs()?.mean_all()?;
+            let ls = (c.speed.reshape(b.speed.shape())? - &b.speed)?
+                .abs()?
+                .mean_all()?;
+            Ok(((l + (ls * 0.05)?)?, 0.0, 0.0))
+        }
+    }
+}
+
+/// Train on `data` into `out` (see the module docs); `progress` draws a bar.
+pub fn train(
+    model_cfg: &ModelConfig,
+    cfg: &TrainConfig,
+    data: &[PathBuf],
+    out: &Path,
+    resume: bool,
+    progress: bool,
+) -> Result<Vec<EpochRow>, TrainError> {
+    model_cfg.validate()?;
+    if cfg.batch_size == 0 || cfg.epochs == 0 {
+        return Err(TrainError::Bad(
+            "epochs and batch size must be positive".into(),
+        ));
+    }
+    std::fs::create_dir_all(out).map_err(io(out))?;
+    let train_set = SampleSet::open(data, Split::Train, &cfg.samples)?;
+    let val_set = SampleSet::open(data, Split::Validation, &cfg.samples)?;
+    if train_set.is_empty() {
+        return Err(TrainError::Bad(format!(
+            "no training samples in {}",
+            data.iter()
+                .map(|d| d.display().to_string())
+                .collect::<Vec<_>>()
+                .join(", ")
+        )));
+    }
+    tracing::info!(
+        train = train_set.len(),
+        validation = val_set.len(),
+        "samples"
+    );
+    let device = Device::Cpu;
+    let (model, varmap) = DrivingModel::init(model_cfg, &device, cfg.seed)?;
+    let ckpt_path = out.join("checkpoint.json");
+    let mut ckpt = Checkpoint {
+        epochs_done: 0,
+        rows: Vec::new(),
+        best_val_ade: f64::INFINITY,
+    };
+    if resume && ckpt_path.exists() {
+        let text = std::fs::read_to_string(&ckpt_path).map_err(io(&ckpt_path))?;
+        ckpt = serde_json::from_str(&text)
+            .map_err(|e| TrainError::Bad(format!("{}: {e}", ckpt_path.display())))?;
+        load_weights(&out.join("model.safetensors"), &varmap)?;
+        tracing::info!(epochs_done = ckpt.epochs_done, "resuming");
+    }
+    let json = serde_json::to_string_pretty(cfg).map_err(|e| TrainError::Bad(e.to_string()))?;
+    std::fs::write(out.join("train.json"), json + "\n").map_err(io(out))?;
+    let mut opt = AdamW::new(
+        varmap.all_vars(),
+        ParamsAdamW {
+            lr: cfg.lr,
+            weight_decay: cfg.weight_decay,
+            ..ParamsAdamW::default()
+        },
+    )?;
+    for epoch in ckpt.epochs_done..cfg.epochs {
+        let start = Instant::now();
+        let lr = cfg.lr_at(epoch);
+        opt.set_learning_rate(lr);
+        let mut rng =
+            ChaCha8Rng::seed_from_u64(cfg.seed ^ (epoch as u64).wrapping_mul(0x9e37_79b9));
+        let mut order: Vec<usize> = (0..train_set.len()).collect();
+        order.shuffle(&mut rng);
+        order.truncate(cfg.max_train_samples.unwrap_or(usize::MAX).max(1));
+        let bar = progress.then(|| {
+            let pb = indicatif::ProgressBar::new(order.len() as u64);
+            pb.set_style(
+                indicatif::ProgressStyle::with_template(
+                    "epoch {prefix} [{bar:30}] {pos}/{len} samples, {per_sec}, loss {msg}",
+                )
+                .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar())
+                .progress_chars("=> "),
+            );
+            pb.set_prefix(format!("{}/{}", epoch + 1, cfg.epochs));
+            pb
+        });
+        let (mut loss_sum, mut seen) = (0.0, 0usize);
+        let seed = cfg.seed;
+        std::thread::scope(|scope| -> Result<(), TrainError> {
+            let (tx, rx) = std::sync::mpsc::sync_channel::<Vec<Sample>>(2);
+            let train_set = &train_set;
+            let order = &order;
+            let batch_size = cfg.batch_size;
+            scope.spawn(move || {
+                for chunk in order.chunks(batch_size) {
+                    let samples: Vec<Sample> = chunk
+                        .iter()
+                        .map(|&i| {
+                            let aug = seed ^ ((epoch as u64) << 32) ^ i as u64;
+                            train_set.sample(i, Some(aug))
+                        })
+                        .collect();
+                    if tx.send(samples).is_err() {
+                        break;
+                    }
+                }
+            });
+            for samples in rx {
+                let b = batch(&samples, &device)?;
+                let (loss, _, _) = loss_of(&model, &b, Mode::Train, cfg.loss)?;
+                let v = loss.to_dtype(DType::F64)?.to_scalar::<f64>()?;
+                if !v.is_finite() {
+                    return Err(TrainError::Bad(format!(
+                        "epoch {}: the loss is {v}",
+                        epoch + 1
+                    )));
+                }
+                opt.backward_step(&loss)?;
+                loss_sum += v * samples.len() as f64;
+                seen += samples.len();
+                if let Some(pb) = &bar {
+                    pb.inc(samples.len() as u64);
+                    pb.set_message(format!("{:.3}", loss_sum / seen as f64));
+                }
+            }
+            Ok(())
+        })?;
+        if let Some(pb) = &bar {
+            pb.finish_and_clear();
+        }
+        let train_s = start.elapsed().as_secs_f64();
+        let (val_loss, val_ade, val_fde) = validate(&model, &val_set, cfg)?;
+        let row = EpochRow {
+            epoch: epoch + 1,
+            lr,
+            train_loss: loss_sum / seen.max(1) as f64,
+            val_loss,
+            val_ade,
+            val_fde,
+            train_samples_per_s: seen as f64 / train_s.max(1e-9),
+            seconds: start.elapsed().as_secs_f64(),
+        };
+        tracing::info!(
+            "epoch {}/{}: train loss {:.4}, val loss {:.4}, ADE {:.3} m, FDE {:.3} m, {:.1} samples/s",
+            row.epoch,
+            cfg.epochs,
+            row.train_loss,
+            row.val_loss,
+            row.val_ade,
+            row.val_fde,
+            row.train_samples_per_s
+        );
+        save(out, model_cfg, &varmap)?;
+        if row.val_ade.is_finite() && row.val_ade < ckpt.best_val_ade {
+            ckpt.best_val_ade = row.val_ade;
+            save(&out.join("best"), model_cfg, &varmap)?;
+        }
+        ckpt.rows.push(row);
+        ckpt.epochs_done = epoch + 1;
+        write_metrics(out, &ckpt.rows)?;
+        let text =
+            serde_json::to_string_pretty(&ckpt).map_err(|e| TrainError::Bad(e.to_string()))?;
+        let tmp = out.join(".checkpoint.json.tmp");
+        std::fs::write(&tmp, text + "\n")
+            .and_then(|_| std::fs::rename(&tmp, &ckpt_path))
+            .map_err(io(&ckpt_path))?;
+    }
+    Ok(ckpt.rows)
+}
+
+/// Validation loss, ADE and FDE (NaN with no validation samples).
+fn validate(
+    model: &DrivingModel,
+    set: &SampleSet,
+    cfg: &TrainConfig,
+) -> Result<(f64, f64, f64), TrainError> {
+    let n = set.len().min(cfg.max_val_samples.unwrap_or(usize::MAX));
+    if n == 0 {
+        return Ok((f64::NAN, f64::NAN, f64::NAN));
+    }
+    let (mut loss, mut ade, mut fde) = (0.0, 0.0, 0.0);
+    let device = Device::Cpu;
+    let idx: Vec<usize> = (0..n).collect();
+    for chunk in idx.chunks(cfg.batch_size.max(1)) {
+        let samples: Vec<Sample> = chunk.iter().map(|&i| set.sample(i, None)).collect();
+        let b = batch(&samples, &device)?;
+        let (l, a, f) = loss_of(model, &b, Mode::Eval, cfg.loss)?;
+        loss += l.to_dtype(DType::F64)?.to_scalar::<f64>()? * samples.len() as f64;
+        ade += a;
+        fde += f;
+    }
+    let n = n as f64;
+    Ok((loss / n, ade / n, fde / n))
+}
+
+fn write_metrics(out: &Path, rows: &[EpochRow]) -> Result<(), TrainError> {
+    let mut csv =
+        String::from("epoch,lr,train_loss,val_loss,val_ade,val_fde,train_samples_per_s,seconds\n");
+    for r in rows {
+        csv.push_str(&format!(
+            "{},{},{:.6},{:.6},{:.6},{:.6},{:.3},{:.1}\n",
+            r.epoch,
+            r.lr,
+            r.train_loss,
+            r.val_loss,
+            r.val_ade,
+            r.val_fde,
+            r.train_samples_per_s,
+            r.seconds
+        ));
+    }
+    let path = out.join("metrics.csv");
+    std::fs::write(&path, csv).map_err(io(&path))?;
+    let png = super::curve::loss_curve_png(
+        &[
+            (
+                "train loss",
+                [40, 110, 240],
+                rows.iter().map(|r| r.train_loss).collect(),
+            ),
+            (
+                "val loss",
+                [230, 120, 30],
+                rows.iter().map(|r| r.val_loss).collect(),
+            ),
+        ],
+        640,
+        360,
+    );
+    let path = out.join("loss.png");
+    std::fs::write(&path, png).map_err(io(&path))
+}
