@@ -4,6 +4,7 @@
 //! - [`expert`]: the privileged rule-based expert (route following, curve and
 //!   junction speeds, gaps, pedestrians, lights, stop signs, yielding); its
 //!   waypoints are the training targets.
+//! - [`neural`]: trained models (TAT, GRU, CILRS) driving from the sensors.
 //! - [`route_planner`]: the sparse route plan with CARLA road options, and
 //!   Transfuser's `RoutePlanner` turning it into the target point.
 //!
@@ -12,6 +13,7 @@
 //! frame.
 
 pub mod expert;
+pub mod neural;
 pub mod route_planner;
 
 use crate::control::Control;
@@ -102,6 +104,10 @@ pub trait Agent: Send {
     fn name(&self) -> &str;
     /// The sensors the runner must synthesise for it.
     fn sensors(&self) -> Sensors;
+    /// The rig to synthesise them with (`None`: the default rig).
+    fn rig(&self) -> Option<crate::sensors::SensorRig> {
+        None
+    }
     /// A new route begins.
     fn reset(&mut self, route: &RouteContext<'_>);
     /// Decide this tick's control.

@@ -19,9 +19,13 @@ use std::sync::{Arc, Mutex};
 /// Arguments shared by `run` and `eval`.
 #[derive(Debug, Args)]
 pub struct DriveArgs {
-    /// The agent: `expert` (privileged rule-based driver).
+    /// The agent: `expert` (privileged rule-based driver), or a trained model:
+    /// `tat` (`models/tat-ct`), `tat-ct`, `tat-rt`, `tet`, `gru`, `cilrs`.
     #[arg(long, default_value = "expert")]
     pub agent: String,
+    /// The model directory of a neural agent (default: `models/<agent>`).
+    #[arg(long)]
+    pub model: Option<PathBuf>,
     /// Seed of SUMO and of the background traffic.
     #[arg(long, default_value_t = 0)]
     pub seed: u64,
@@ -109,11 +113,28 @@ pub struct MergeArgs {
     pub out: PathBuf,
 }
 
-/// Make an agent by name.
-pub fn make_agent(name: &str) -> anyhow::Result<Box<dyn Agent>> {
+/// Neural agents a name can ask for.
+const NEURAL_AGENTS: [&str; 6] = ["tat", "tat-ct", "tat-rt", "tet", "gru", "cilrs"];
+/// Ticks between forward passes of a neural agent (Transfuser's agent: every second).
+const MODEL_EVERY_TICKS: u64 = 2;
+
+/// Make an agent by name; neural agents load `model` (default `models/<name>`).
+pub fn make_agent(name: &str, model: Option<&Path>) -> anyhow::Result<Box<dyn Agent>> {
     match name {
         "expert" => Ok(Box::new(crate::agent::expert::ExpertAgent::default())),
-        other => bail!("--agent {other}: unknown agent (expected one of: expert)"),
+        n if NEURAL_AGENTS.contains(&n) => {
+            let dir = model
+                .map(Path::to_path_buf)
+                .unwrap_or_else(|| crate::agent::neural::default_model_dir(n));
+            Ok(Box::new(
+                crate::agent::neural::NeuralAgent::load(n, &dir, MODEL_EVERY_TICKS)
+                    .with_context(|| format!("--agent {n}: no usable model in {} (train one with `tat-sumo train`, or pass --model DIR)", dir.display()))?,
+            ))
+        }
+        other => bail!(
+            "--agent {other}: unknown agent (expected expert or one of: {})",
+            NEURAL_AGENTS.join(", ")
+        ),
     }
 }
 
@@ -252,7 +273,7 @@ pub fn run(args: RunArgs) -> anyhow::Result<ExitCode> {
             .to_string();
         PathBuf::from("out").join(format!("run-{stem}-{route_id}"))
     });
-    make_agent(&args.drive.agent)?;
+    make_agent(&args.drive.agent, args.drive.model.as_deref())?;
     let mut cfg = batch_config(&args.drive, routes, net_path, &net, out.clone(), args.gui);
     cfg.only = vec![route_id];
     cfg.episode.progress_every_s = Some(10.0);
@@ -263,8 +284,8 @@ pub fn run(args: RunArgs) -> anyhow::Result<ExitCode> {
         routes_path.display(),
         args.drive.agent
     );
-    let agent = args.drive.agent.clone();
-    let make = move || make_agent(&agent).expect("checked above");
+    let (agent, model) = (args.drive.agent.clone(), args.drive.model.clone());
+    let make = move || make_agent(&agent, model.as_deref()).expect("checked above");
     if args.record.is_some() {
         eprintln!(
             "building the scene of {} for the recording ...",
@@ -321,7 +342,7 @@ pub fn run(args: RunArgs) -> anyhow::Result<ExitCode> {
 pub fn eval(args: EvalArgs) -> anyhow::Result<ExitCode> {
     let (net_path, net, _) = super::routes::load(&args.routes, args.net.as_deref(), false)?;
     let routes = read_routes(&args.routes, &net, args.drive.carla_coords)?;
-    make_agent(&args.drive.agent)?;
+    make_agent(&args.drive.agent, args.drive.model.as_deref())?;
     let mut cfg = batch_config(&args.drive, routes, net_path, &net, args.out.clone(), false);
     cfg.jobs = args.jobs.max(1);
     cfg.resume = args.resume;
@@ -333,8 +354,8 @@ pub fn eval(args: EvalArgs) -> anyhow::Result<ExitCode> {
         .transpose()
         .map_err(anyhow::Error::msg)?;
     cfg.events.pinned = crate::scenario::events::read_scenarios(&args.routes)?;
-    let agent = args.drive.agent.clone();
-    let make = move || make_agent(&agent).expect("checked above");
+    let (agent, model) = (args.drive.agent.clone(), args.drive.model.clone());
+    let make = move || make_agent(&agent, model.as_deref()).expect("checked above");
     let out = args.out.clone();
     let results = run_batch(&cfg, &make, &|rec, ep, plan, net| {
         report_route(&out, rec, ep, plan, net)
@@ -381,6 +402,9 @@ pub struct RegressArgs {
     /// The agent every scenario runs with.
     #[arg(long, default_value = "expert")]
     pub agent: String,
+    /// The model directory of a neural agent (default: `models/<agent>`).
+    #[arg(long)]
+    pub model: Option<PathBuf>,
     /// Scenarios in parallel.
     #[arg(long, default_value_t = 1)]
     pub jobs: usize,
@@ -401,9 +425,9 @@ pub fn regress(args: RegressArgs) -> anyhow::Result<ExitCode> {
         .iter()
         .map(|f| Scenario::read(f))
         .collect::<Result<Vec<_>, _>>()?;
-    make_agent(&args.agent)?;
-    let agent = args.agent.clone();
-    let make = move || make_agent(&agent).expect("checked above");
+    make_agent(&args.agent, args.model.as_deref())?;
+    let (agent, model) = (args.agent.clone(), args.model.clone());
+    let make = move || make_agent(&agent, model.as_deref()).expect("checked above");
     let work = tempfile::tempdir().context("creating a temporary directory")?;
     let root = crate::provision::project_root();
     let queue =

@@ -149,12 +149,13 @@ pub fn run_batch_observed(
     let net = Net::from_file(&cfg.net_path)?;
     // Agents that see sensors share one scene of the net.
     let mut episode = cfg.episode.clone();
-    if episode.sensing.is_none() && make_agent().sensors().any_rendered() {
+    let probe = make_agent();
+    if episode.sensing.is_none() && probe.sensors().any_rendered() {
         tracing::info!(net = %cfg.net_path.display(), "building the net's scene for the sensors");
         episode.sensing = Some(Arc::new(crate::sensors::Sensing::new(
             &net,
             &Default::default(),
-            Default::default(),
+            probe.rig().unwrap_or_default(),
         )));
     }
     let episode = &episode;

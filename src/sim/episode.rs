@@ -243,7 +243,7 @@ pub async fn run_episode_observed(
             Some(Arc::new(Sensing::new(
                 net,
                 &Default::default(),
-                Default::default(),
+                agent.rig().unwrap_or_default(),
             )))
         }
         None => None,

@@ -403,9 +403,11 @@ pub fn train(
             row.train_samples_per_s
         );
         save(out, model_cfg, &varmap)?;
+        write_rig(out, train_set.rig())?;
         if row.val_ade.is_finite() && row.val_ade < ckpt.best_val_ade {
             ckpt.best_val_ade = row.val_ade;
             save(&out.join("best"), model_cfg, &varmap)?;
+            write_rig(&out.join("best"), train_set.rig())?;
         }
         ckpt.rows.push(row);
         ckpt.epochs_done = epoch + 1;
@@ -443,6 +445,14 @@ fn validate(
     }
     let n = n as f64;
     Ok((loss / n, ade / n, fde / n))
+}
+
+/// The rig the samples were rendered with, beside the weights (the agent renders
+/// with it).
+fn write_rig(dir: &Path, rig: &crate::sensors::SensorRig) -> Result<(), TrainError> {
+    let path = dir.join(crate::agent::neural::RIG_FILE);
+    let text = serde_json::to_string_pretty(rig).map_err(|e| TrainError::Bad(e.to_string()))?;
+    std::fs::write(&path, text + "\n").map_err(io(&path))
 }
 
 fn write_metrics(out: &Path, rows: &[EpochRow]) -> Result<(), TrainError> {
