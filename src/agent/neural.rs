@@ -31,7 +31,7 @@ pub enum LoadError {
     #[error("model {dir}")]
     Model {
         dir: String,
-        source: crate::model::ModelError,
+        source: Box<crate::model::ModelError>,
     },
     #[error("{path}: the sensor rig the model was trained with")]
     Rig {
@@ -61,7 +61,7 @@ impl NeuralAgent {
         let (model, _vars) =
             crate::model::load(dir, &device).map_err(|source| LoadError::Model {
                 dir: dir.display().to_string(),
-                source,
+                source: Box::new(source),
             })?;
         let rig_path = dir.join(RIG_FILE);
         let rig = match std::fs::read_to_string(&rig_path) {
