@@ -11,4 +11,5 @@ mod sim;
 mod towns;
 mod traci_mock;
 mod traci_sumo;
+mod train;
 mod util;

@@ -41,6 +41,9 @@ pub struct TrainArgs {
     /// Validation samples (default: all).
     #[arg(long)]
     pub max_val_samples: Option<usize>,
+    /// Share of routes held out for validation (by a stable hash of file name and id).
+    #[arg(long, default_value_t = 0.1)]
+    pub validation_share: f64,
     /// Continue from OUT/checkpoint.json.
     #[arg(long)]
     pub resume: bool,
@@ -73,6 +76,12 @@ pub fn run(args: TrainArgs) -> anyhow::Result<ExitCode> {
     cfg.seed = args.seed;
     cfg.max_train_samples = args.max_train_samples;
     cfg.max_val_samples = args.max_val_samples;
+    anyhow::ensure!(
+        (0.0..1.0).contains(&args.validation_share),
+        "--validation-share {}: expected a share in [0, 1)",
+        args.validation_share
+    );
+    cfg.samples.validation_share = args.validation_share;
     if let Some(l) = &args.loss {
         cfg.loss = parse::<WaypointLoss>("loss", l, "l2, l1")?;
     }

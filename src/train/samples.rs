@@ -108,9 +108,14 @@ pub fn scaled_rig(rig: &SensorRig, cfg: &SampleConfig) -> SensorRig {
     r
 }
 
-/// Whether a route goes to validation: a stable hash of its file and id.
+/// Whether a route goes to validation: a stable hash of its file's name (not its
+/// folder, so the split is the same wherever the data lies) and its id.
 fn is_validation(routes_file: &str, route_id: &str, share: f64) -> bool {
-    let h = crate::sensors::Fnv1a::of(&format!("{routes_file}#{route_id}"));
+    let name = std::path::Path::new(routes_file)
+        .file_name()
+        .map(|n| n.to_string_lossy().into_owned())
+        .unwrap_or_default();
+    let h = crate::sensors::Fnv1a::of(&format!("{name}#{route_id}"));
     ((h % 10_000) as f64) < share * 10_000.0
 }
 

@@ -99,9 +99,13 @@ pub struct EpochRow {
     pub epoch: usize,
     pub lr: f64,
     pub train_loss: f64,
+    /// Validation loss, average and final displacement error (metres); NaN (`null` in
+    /// JSON) without a validation split.
+    #[serde(deserialize_with = "null_as_nan")]
     pub val_loss: f64,
-    /// Average and final displacement error on validation, metres.
+    #[serde(deserialize_with = "null_as_nan")]
     pub val_ade: f64,
+    #[serde(deserialize_with = "null_as_nan")]
     pub val_fde: f64,
     pub train_samples_per_s: f64,
     pub seconds: f64,
@@ -112,7 +116,14 @@ pub struct EpochRow {
 struct Checkpoint {
     epochs_done: usize,
     rows: Vec<EpochRow>,
+    /// The best epoch's validation ADE (its training loss without a validation split).
+    #[serde(deserialize_with = "null_as_nan")]
     best_val_ade: f64,
+}
+
+/// JSON has no NaN or infinity (serde_json writes `null`): read `null` back as NaN.
+fn null_as_nan<'de, D: serde::Deserializer<'de>>(d: D) -> Result<f64, D::Error> {
+    Ok(Option::<f64>::deserialize(d)?.unwrap_or(f64::NAN))
 }
 
 /// What stops a training run.
@@ -404,8 +415,14 @@ pub fn train(
         );
         save(out, model_cfg, &varmap)?;
         write_rig(out, train_set.rig())?;
-        if row.val_ade.is_finite() && row.val_ade < ckpt.best_val_ade {
-            ckpt.best_val_ade = row.val_ade;
+        // Best by validation ADE; by training loss when there is no validation split.
+        let score = if row.val_ade.is_finite() {
+            row.val_ade
+        } else {
+            row.train_loss
+        };
+        if score < ckpt.best_val_ade || !ckpt.best_val_ade.is_finite() {
+            ckpt.best_val_ade = score;
             save(&out.join("best"), model_cfg, &varmap)?;
             write_rig(&out.join("best"), train_set.rig())?;
         }

@@ -1,0 +1,171 @@
+//! Training and neural agents end to end: `collect` a small dataset in real SUMO,
+//! `train` the compact TAT-CT on it (two epochs, then one more with `--resume`), and
+//! drive a route with the trained model as the agent.
+
+use crate::util::root;
+use std::path::Path;
+use std::process::Command;
+
+fn tat_sumo() -> Command {
+    let mut c = Command::new(env!("CARGO_BIN_EXE_tat-sumo"));
+    c.env("TAT_SUMO_ROOT", root());
+    c
+}
+
+fn ok(c: &mut Command) -> String {
+    let out = c.output().unwrap();
+    assert!(
+        out.status.success(),
+        "{:?}: {}",
+        c,
+        String::from_utf8_lossy(&out.stderr)
+    );
+    String::from_utf8_lossy(&out.stdout).into_owned()
+}
+
+fn one_route(dir: &Path) -> std::path::PathBuf {
+    let text = std::fs::read_to_string(root().join("routes/town02_short.xml")).unwrap();
+    let first = text
+        .split("<route ")
+        .nth(40)
+        .unwrap()
+        .split("</route>")
+        .next()
+        .unwrap();
+    let path = dir.join("one.xml");
+    std::fs::write(
+        &path,
+        format!("<?xml version=\"1.0\"?>\n<routes>\n  <route {first}</route>\n</routes>\n"),
+    )
+    .unwrap();
+    path
+}
+
+#[test]
+fn train_resume_and_drive_with_the_model() {
+    let tmp = tempfile::tempdir().unwrap();
+    let data = tmp.path().join("data");
+    ok(tat_sumo()
+        .args(["collect", "--no-traffic", "--events-per-km", "0", "--out"])
+        .arg(&data)
+        .arg("--routes")
+        .arg(one_route(tmp.path())));
+    let model = tmp.path().join("model");
+    let train = |epochs: &str, resume: bool| {
+        let mut c = tat_sumo();
+        c.args(["train", "--quiet", "--epochs", epochs, "--batch-size", "4"])
+            .args([
+                "--max-train-samples",
+                "8",
+                "--max-val-samples",
+                "4",
+                "--validation-share",
+                "0",
+            ])
+            .arg("--data")
+            .arg(&data)
+            .arg("--out")
+            .arg(&model);
+        if resume {
+            c.arg("--resume");
+        }
+        ok(&mut c)
+    };
+    let out = train("2", false);
+    assert!(out.contains("epoch 2:"), "{out}");
+    for f in [
+        "config.json",
+        "model.safetensors",
+        "rig.json",
+        "train.json",
+        "checkpoint.json",
+        "loss.png",
+        "best/model.safetensors",
+        "best/rig.json",
+    ] {
+        assert!(model.join(f).exists(), "{f} missing");
+    }
+    let csv = std::fs::read_to_string(model.join("metrics.csv")).unwrap();
+    let rows: Vec<&str> = csv.lines().skip(1).collect();
+    assert_eq!(rows.len(), 2);
+    for r in &rows {
+        let loss: f64 = r.split(',').nth(2).unwrap().parse().unwrap();
+        assert!(loss.is_finite() && loss > 0.0, "{r}");
+    }
+    // --resume continues after the last finished epoch and keeps the earlier rows.
+    train("3", true);
+    let csv = std::fs::read_to_string(model.join("metrics.csv")).unwrap();
+    assert_eq!(csv.lines().skip(1).count(), 3);
+    assert!(csv.lines().nth(1).unwrap() == rows[0]);
+    // The rig beside the weights is the model's input size.
+    let rig: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(model.join("rig.json")).unwrap()).unwrap();
+    assert_eq!(rig["camera"]["width"], 128);
+
+    // The trained model as an agent: sensors rendered with its rig, four finite
+    // waypoints, a control; without sensors it fails (the runner brakes), not panics.
+    use tat_sumo::agent::neural::NeuralAgent;
+    use tat_sumo::agent::{Agent, AgentInput, RouteContext};
+    let mut agent = NeuralAgent::load("tat-ct", &model, 1).unwrap();
+    let net = tat_sumo::net::Net::from_file(root().join("sumo-nets/town02.net.xml")).unwrap();
+    let routes = tat_sumo::scenario::RouteFile::read(
+        &one_route(tmp.path()),
+        tat_sumo::scenario::Coords::Net,
+    )
+    .unwrap();
+    let plan =
+        tat_sumo::scenario::plan_route(&net, &routes.routes[0], &Default::default()).unwrap();
+    let sparse = tat_sumo::agent::route_planner::sparse_plan(&plan, &net);
+    let ctx = RouteContext {
+        net: &net,
+        route: &plan,
+        plan: &sparse,
+    };
+    agent.reset(&ctx);
+    let frame = tat_sumo::dataset::Dataset::open(&data)
+        .unwrap()
+        .frame(0)
+        .unwrap()
+        .1;
+    let sensing = tat_sumo::sensors::Sensing::new(&net, &Default::default(), agent.rig().unwrap());
+    let obs = sensing.observe(&frame.world, agent.sensors(), 0);
+    assert_eq!(obs.camera.as_ref().unwrap().width, 128);
+    let mut input = AgentInput {
+        time: 0.0,
+        speed: 0.0,
+        target: frame.target,
+        command: frame.command,
+        world: &frame.world,
+        route: ctx,
+        observation: Some(&obs),
+    };
+    let out = agent.run_step(&input).unwrap();
+    assert_eq!(out.waypoints.len(), 4);
+    assert!(out
+        .waypoints
+        .iter()
+        .all(|p| p.x.is_finite() && p.y.is_finite()));
+    assert!(out.control.throttle.is_finite() && out.control.steer.abs() <= 1.0);
+    let mut fresh = NeuralAgent::load("tat-ct", &model, 1).unwrap();
+    fresh.reset(&ctx);
+    input.observation = None;
+    assert!(fresh.run_step(&input).is_err());
+
+    // A model folder without its rig is refused with the file named.
+    std::fs::remove_file(model.join("rig.json")).unwrap();
+    let bad = tat_sumo()
+        .args([
+            "run",
+            "--net",
+            "town02",
+            "--no-traffic",
+            "--agent",
+            "gru",
+            "--model",
+        ])
+        .arg(&model)
+        .output()
+        .unwrap();
+    assert!(!bad.status.success());
+    assert!(String::from_utf8_lossy(&bad.stderr).contains("rig.json"));
+}
