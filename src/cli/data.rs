@@ -124,12 +124,7 @@ pub fn collect(args: CollectArgs) -> anyhow::Result<ExitCode> {
                 routes_path.display()
             );
         }
-        let town = net_path
-            .file_stem()
-            .and_then(|s| s.to_str())
-            .unwrap_or("net")
-            .trim_end_matches(".net")
-            .to_string();
+        let town = super::net::town_of(&net_path);
         eprintln!(
             "collecting {} ({} routes on {town}) ...",
             routes_path.display(),

@@ -239,19 +239,10 @@ fn print_record(r: &crate::eval::RouteRecord) {
 pub fn run(args: RunArgs) -> anyhow::Result<ExitCode> {
     let net_path = resolve_net(&args.net);
     let net = Net::from_file(&net_path)?;
-    let routes_path = match &args.routes {
-        Some(p) => p.clone(),
-        None => {
-            let stem = Path::new(&args.net)
-                .file_stem()
-                .and_then(|s| s.to_str())
-                .unwrap_or("net");
-            let stem = stem.trim_end_matches(".net");
-            crate::provision::project_root()
-                .join("routes")
-                .join(format!("{stem}_short.xml"))
-        }
-    };
+    let routes_path = args
+        .routes
+        .clone()
+        .unwrap_or_else(|| super::net::default_routes(&net_path));
     let routes = read_routes(&routes_path, &net, args.drive.carla_coords)
         .with_context(|| format!("no route file for --net {} (pass --routes FILE)", args.net))?;
     let route_id = args
@@ -265,13 +256,7 @@ pub fn run(args: RunArgs) -> anyhow::Result<ExitCode> {
         );
     }
     let out = args.out.clone().unwrap_or_else(|| {
-        let stem = net_path
-            .file_stem()
-            .and_then(|s| s.to_str())
-            .unwrap_or("net")
-            .trim_end_matches(".net")
-            .to_string();
-        PathBuf::from("out").join(format!("run-{stem}-{route_id}"))
+        PathBuf::from("out").join(format!("run-{}-{route_id}", super::net::town_of(&net_path)))
     });
     make_agent(&args.drive.agent, args.drive.model.as_deref())?;
     let mut cfg = batch_config(&args.drive, routes, net_path, &net, out.clone(), args.gui);

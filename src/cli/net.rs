@@ -33,6 +33,24 @@ pub enum NetCommand {
     },
 }
 
+/// The town a net file is: its name without `.net.xml` (`sumo-nets/town05.net.xml` →
+/// `town05`).
+pub fn town_of(net_path: &std::path::Path) -> String {
+    net_path
+        .file_stem()
+        .and_then(|s| s.to_str())
+        .unwrap_or("net")
+        .trim_end_matches(".net")
+        .to_string()
+}
+
+/// A net's default route file: `routes/<town>_short.xml`.
+pub fn default_routes(net_path: &std::path::Path) -> PathBuf {
+    project_root()
+        .join("routes")
+        .join(format!("{}_short.xml", town_of(net_path)))
+}
+
 /// Where `--net` points: an existing path, else a town under `sumo-nets/`.
 pub fn resolve_net(name: &str) -> PathBuf {
     let as_path = PathBuf::from(name);
