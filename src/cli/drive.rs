@@ -276,11 +276,9 @@ pub fn run(args: RunArgs) -> anyhow::Result<ExitCode> {
             "building the scene of {} for the recording ...",
             cfg.net_path.display()
         );
-        cfg.episode.sensing = Some(Arc::new(Sensing::new(
-            &net,
-            &SceneConfig::default(),
-            SensorRig::default(),
-        )));
+        // The recording shows what the agent sees: its own rig when it has one.
+        let rig = make().rig().unwrap_or_else(SensorRig::default);
+        cfg.episode.sensing = Some(Arc::new(Sensing::new(&net, &SceneConfig::default(), rig)));
     }
     let record_errors = Arc::new(Mutex::new(Vec::new()));
     let every = args.record_every.max(1);
