@@ -13,10 +13,12 @@ venv="$root/.venv"
 SUMO_PYPI_VERSION=1.28.0
 
 version_ok() { # $1 = path of a sumo binary
-  local v
-  v=$("$1" --version 2>/dev/null | head -n1 | grep -oE '[0-9]+[._][0-9]+[._][0-9]+' | head -n1 | tr _ .) || return 1
-  [[ -n $v ]] || return 1
-  local IFS=.; read -r a b _ <<<"$v"
+  # The whole output first, then bash's own matching: a pipe into `head` could kill
+  # sumo with SIGPIPE, which pipefail turns into "not found" (seen under load).
+  local out
+  out=$("$1" --version 2>/dev/null) || return 1
+  [[ ${out%%$'\n'*} =~ ([0-9]+)[._]([0-9]+)[._][0-9]+ ]] || return 1
+  local a=${BASH_REMATCH[1]} b=${BASH_REMATCH[2]}
   (( a > 1 || (a == 1 && b >= 28) ))
 }
 
@@ -55,4 +57,5 @@ if [[ -z $found ]]; then
        "install SUMO 1.28 and set SUMO_HOME" >&2
   exit 1
 fi
-echo "setup: using $found ($("$found" --version | head -n1))" >&2
+version=$("$found" --version 2>/dev/null || true)
+echo "setup: using $found (${version%%$'\n'*})" >&2
