@@ -1,6 +1,7 @@
 //! `tat-sumo bench …`: run a benchmark and print its table (or JSON).
 
 use super::net::resolve_net;
+use crate::bench::model::{self as model_bench, Framework, ModelBenchConfig};
 use crate::bench::sensors::{self, SensorBenchConfig};
 use crate::bench::traci::{self, Method, TraciBenchConfig};
 use anyhow::Context;
@@ -15,6 +16,47 @@ pub struct BenchArgs {
 
 #[derive(Debug, Subcommand)]
 pub enum BenchCommand {
+    /// The driving model: batch-1 forward latency and training throughput (forward,
+    /// loss, backward, AdamW at batch 16) in candle, beside PyTorch running the same
+    /// architecture (`benches/model_bench.py`) with as many threads.
+    ///
+    /// The PyTorch rows need torch in the project's `.venv`, which
+    /// `scripts/setup.sh` does not install (tests never need it):
+    /// `.venv/bin/python -m pip install torch` (PyPI's Linux wheel; it brings CUDA
+    /// libraries, several GB, but runs on the CPU). Without it they are skipped.
+    Model {
+        /// Presets to measure.
+        #[arg(long, value_delimiter = ',', default_value = "compact,paper")]
+        presets: Vec<String>,
+        /// Decoders to measure (tat-ct and gru are re-implemented in PyTorch).
+        #[arg(long, value_delimiter = ',', default_value = "tat-ct,gru")]
+        decoders: Vec<String>,
+        /// Interleaved rounds of candle and PyTorch (medians over all of them).
+        #[arg(long, default_value_t = 3)]
+        rounds: usize,
+        /// Timed batch-1 forwards per framework and round.
+        #[arg(long, default_value_t = 5)]
+        forward_repeats: usize,
+        /// Timed training steps per framework and round.
+        #[arg(long, default_value_t = 3)]
+        train_steps: usize,
+        #[arg(long, default_value_t = 16)]
+        batch: usize,
+        /// Also time the paper preset's training (minutes a step).
+        #[arg(long)]
+        paper_train: bool,
+        /// Candle rows only.
+        #[arg(long)]
+        no_pytorch: bool,
+        /// Keep the model config JSONs given to the PyTorch script here (to run
+        /// `benches/model_bench.py --config DIR/compact-tat-ct.json` by hand).
+        #[arg(long)]
+        config_dir: Option<std::path::PathBuf>,
+        /// Print `{"rows": [{"preset", "decoder", "framework", "forward_ms",
+        /// "train_samples_per_s"}, ...], "notes": [...]}`.
+        #[arg(long)]
+        json: bool,
+    },
     /// The closed loop's TraCI workload: SUMO alone, this client, Python traci, libsumo.
     Traci {
         /// A town name or a path to a `.net.xml`.
@@ -67,6 +109,111 @@ pub enum BenchCommand {
 
 pub fn run(args: BenchArgs) -> anyhow::Result<ExitCode> {
     match args.command {
+        BenchCommand::Model {
+            presets,
+            decoders,
+            rounds,
+            forward_repeats,
+            train_steps,
+            batch,
+            paper_train,
+            no_pytorch,
+            config_dir,
+            json,
+        } => {
+            anyhow::ensure!(
+                rounds > 0 && batch > 0,
+                "--rounds and --batch must be positive"
+            );
+            for p in &presets {
+                crate::model::ModelConfig::preset(p)?;
+            }
+            let decoders = decoders
+                .iter()
+                .map(|d| {
+                    serde_json::from_value(serde_json::Value::String(d.clone()))
+                        .with_context(|| format!("unknown decoder {d:?}"))
+                })
+                .collect::<anyhow::Result<Vec<_>>>()?;
+            let cfg = ModelBenchConfig {
+                presets,
+                decoders,
+                rounds,
+                forward_repeats,
+                train_steps,
+                batch,
+                paper_train,
+                pytorch: !no_pytorch,
+                ..ModelBenchConfig::default()
+            };
+            let dir = tempfile::tempdir().context("creating a temporary directory")?;
+            let workdir = match &config_dir {
+                Some(d) => {
+                    std::fs::create_dir_all(d)
+                        .with_context(|| format!("creating {}", d.display()))?;
+                    d.as_path()
+                }
+                None => dir.path(),
+            };
+            let r = model_bench::run(&cfg, workdir, |msg| eprintln!("bench model: {msg}"))?;
+            if json {
+                println!("{}", serde_json::to_string(&r)?);
+                return Ok(ExitCode::SUCCESS);
+            }
+            println!(
+                "bench model: random inputs, {} threads each, medians of {} interleaved rounds; \
+                 training = forward + loss + backward + AdamW at batch {}",
+                r.threads, r.rounds, r.batch
+            );
+            println!(
+                "{:<8} {:<7} {:<8} {:>11} {:>9} {:>10} {:>9}",
+                "preset", "decoder", "framework", "forward ms", "vs torch", "train s/s", "vs torch"
+            );
+            let fmt = |v: Option<f64>, prec: usize| {
+                v.map(|v| format!("{v:.prec$}"))
+                    .unwrap_or_else(|| "-".into())
+            };
+            for row in &r.rows {
+                let torch = r.rows.iter().find(|t| {
+                    t.framework == Framework::Pytorch
+                        && t.preset == row.preset
+                        && t.decoder == row.decoder
+                });
+                // Ratios say how many times slower candle is: latency / latency,
+                // throughput / throughput inverted.
+                let (fr, tr) = match (row.framework, torch) {
+                    (Framework::Candle, Some(t)) => (
+                        row.forward_ms
+                            .zip(t.forward_ms)
+                            .map(|(c, p)| format!("{:.2}x", c / p)),
+                        row.train_samples_per_s
+                            .zip(t.train_samples_per_s)
+                            .map(|(c, p)| format!("{:.2}x", p / c)),
+                    ),
+                    _ => (None, None),
+                };
+                println!(
+                    "{:<8} {:<7} {:<8} {:>11} {:>9} {:>10} {:>9}",
+                    row.preset,
+                    row.decoder,
+                    match row.framework {
+                        Framework::Candle => "candle",
+                        Framework::Pytorch => "pytorch",
+                    },
+                    fmt(row.forward_ms, 1),
+                    fr.unwrap_or_default(),
+                    fmt(row.train_samples_per_s, 2),
+                    tr.unwrap_or_default()
+                );
+            }
+            println!(
+                "(vs torch: how many times slower candle is; goal for compact training <= 1.5x)"
+            );
+            for n in &r.notes {
+                println!("note: {n}");
+            }
+            Ok(ExitCode::SUCCESS)
+        }
         BenchCommand::Sensors {
             net,
             routes,

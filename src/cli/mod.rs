@@ -39,7 +39,7 @@ pub enum Command {
     Net(net::NetArgs),
     /// Route files: generate (`routes gen`) and check (`routes check`).
     Routes(routes::RoutesArgs),
-    /// Measured speed beside the alternatives (`bench traci`, `bench sensors`).
+    /// Measured speed beside the alternatives (`bench traci`, `bench sensors`, `bench model`).
     Bench(bench::BenchArgs),
 }
 

@@ -1,0 +1,411 @@
+//! `tat-sumo bench model`: the driving model's speed on this CPU, candle beside
+//! PyTorch running the same architecture (`benches/model_bench.py`, read from the
+//! model config JSON written here), for each preset and decoder:
+//!
+//! - forward latency: batch 1, evaluation mode, milliseconds;
+//! - training throughput: samples per second of one step (forward, the training
+//!   loss of `tat-sumo train`, backward, AdamW) at batch 16 on random inputs of the
+//!   model's sizes.
+//!
+//! The machine's speed drifts (up to 2× within minutes), so candle and PyTorch are
+//! measured in interleaved rounds (the order alternating) and the medians over all
+//! rounds are reported. PyTorch gets the same 2 threads as candle's pool
+//! (`torch.set_num_threads`). The PyTorch rows need torch in the project's `.venv`
+//! (`scripts/setup.sh` does not install it; `.venv/bin/python -m pip install torch`);
+//! without it they are skipped with a note.
+
+use crate::model::config::DecoderKind;
+use crate::model::{DrivingModel, Mode, ModelConfig, ModelInputs};
+use crate::provision::{project_root, venv_python};
+use candle_core::{Device, Tensor};
+use candle_nn::{AdamW, Optimizer, ParamsAdamW};
+use serde::Serialize;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+use std::time::Instant;
+
+/// What to measure.
+#[derive(Clone, Debug)]
+pub struct ModelBenchConfig {
+    /// Preset names (`compact`, `paper`).
+    pub presets: Vec<String>,
+    pub decoders: Vec<DecoderKind>,
+    /// Interleaved rounds of candle and PyTorch per model.
+    pub rounds: usize,
+    /// Timed batch-1 forwards per framework and round.
+    pub forward_repeats: usize,
+    /// Timed training steps per framework and round.
+    pub train_steps: usize,
+    pub batch: usize,
+    /// Also time training of the `paper` preset (about 24 GFLOP a sample forward:
+    /// minutes per round even in PyTorch, so off by default).
+    pub paper_train: bool,
+    /// Run the PyTorch rows (when torch is importable).
+    pub pytorch: bool,
+    pub seed: u64,
+}
+
+impl Default for ModelBenchConfig {
+    fn default() -> Self {
+        Self {
+            presets: vec!["compact".into(), "paper".into()],
+            decoders: vec![DecoderKind::TatCt, DecoderKind::Gru],
+            rounds: 3,
+            forward_repeats: 5,
+            train_steps: 3,
+            batch: 16,
+            paper_train: false,
+            pytorch: true,
+            seed: 0,
+        }
+    }
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Framework {
+    Candle,
+    Pytorch,
+}
+
+/// One line of the table (and of `--json`'s `rows`).
+#[derive(Clone, Debug, Serialize)]
+pub struct ModelBenchRow {
+    pub preset: String,
+    pub decoder: String,
+    pub framework: Framework,
+    /// Median batch-1 forward, evaluation mode.
+    pub forward_ms: Option<f64>,
+    /// Batch size / median training step.
+    pub train_samples_per_s: Option<f64>,
+    /// Trained parameters (batch-norm running statistics not counted): the check
+    /// that both frameworks built the same architecture.
+    pub params: usize,
+}
+
+/// The rows and what the reader should know about them (skipped rows and why).
+#[derive(Clone, Debug, Serialize)]
+pub struct ModelBenchReport {
+    pub rows: Vec<ModelBenchRow>,
+    pub notes: Vec<String>,
+    pub threads: usize,
+    pub batch: usize,
+    pub rounds: usize,
+}
+
+#[derive(Debug, thiserror::Error)]
+pub enum ModelBenchError {
+    #[error(transparent)]
+    Model(#[from] crate::model::ModelError),
+    #[error("tensor operation failed: {0}")]
+    Candle(#[from] candle_core::Error),
+    #[error("{0}")]
+    Pytorch(String),
+    #[error("I/O: {0}")]
+    Io(#[from] std::io::Error),
+}
+
+pub fn decoder_name(d: DecoderKind) -> &'static str {
+    match d {
+        DecoderKind::TatCt => "tat-ct",
+        DecoderKind::TatRt => "tat-rt",
+        DecoderKind::Tet => "tet",
+        DecoderKind::Gru => "gru",
+        DecoderKind::Cilrs => "cilrs",
+    }
+}
+
+fn median(v: &[f64]) -> Option<f64> {
+    if v.is_empty() {
+        return None;
+    }
+    let mut v = v.to_vec();
+    v.sort_by(f64::total_cmp);
+    let n = v.len();
+    Some(if n % 2 == 1 {
+        v[n / 2]
+    } else {
+        (v[n / 2 - 1] + v[n / 2]) / 2.0
+    })
+}
+
+/// Random inputs of the model's sizes: image, LiDAR, target, ground-truth waypoints.
+fn inputs(cfg: &ModelConfig, b: usize, dev: &Device) -> candle_core::Result<[Tensor; 4]> {
+    let (i, l) = (&cfg.image, &cfg.lidar);
+    Ok([
+        Tensor::rand(0f32, 1f32, (b, 3, i.height, i.width), dev)?,
+        Tensor::rand(0f32, 1f32, (b, l.channels, l.height, l.width), dev)?,
+        (Tensor::randn(0f32, 1f32, (b, 2), dev)? * 10.0)?,
+        (Tensor::rand(0f32, 1f32, (b, cfg.decoder.waypoints, 2), dev)? * 10.0)?,
+    ])
+}
+
+/// The candle side of one model: built once, timed in blocks.
+struct CandleModel {
+    cfg: ModelConfig,
+    params: usize,
+    model: DrivingModel,
+    opt: AdamW,
+    one: [Tensor; 4],
+    batch: [Tensor; 4],
+}
+
+impl CandleModel {
+    fn new(cfg: &ModelConfig, batch: usize, seed: u64) -> Result<Self, ModelBenchError> {
+        let dev = Device::Cpu;
+        let (model, varmap) = DrivingModel::init(cfg, &dev, seed)?;
+        let params = varmap
+            .data()
+            .lock()
+            .map_err(|_| candle_core::Error::Msg("variable store lock poisoned".into()))?
+            .iter()
+            .filter(|(k, _)| !k.ends_with("running_mean") && !k.ends_with("running_var"))
+            .map(|(_, v)| v.elem_count())
+            .sum();
+        let opt = AdamW::new(
+            varmap.all_vars(),
+            ParamsAdamW {
+                lr: 1e-4,
+                weight_decay: 0.01,
+                ..ParamsAdamW::default()
+            },
+        )?;
+        Ok(Self {
+            cfg: cfg.clone(),
+            params,
+            model,
+            opt,
+            one: inputs(cfg, 1, &dev)?,
+            batch: inputs(cfg, batch, &dev)?,
+        })
+    }
+
+    fn forward_ms(&self) -> Result<f64, ModelBenchError> {
+        let [image, lidar, target, _] = &self.one;
+        let t0 = Instant::now();
+        let w = self
+            .model
+            .waypoints(image, Some(lidar), target, Mode::Eval)?;
+        // Results are computed eagerly; reading one value makes sure of it.
+        w.flatten_all()?.get(0)?.to_scalar::<f32>()?;
+        Ok(t0.elapsed().as_secs_f64() * 1e3)
+    }
+
+    /// One training step as `tat-sumo train` takes it; seconds.
+    fn train_step_s(&mut self) -> Result<f64, ModelBenchError> {
+        let [image, lidar, target, gt] = &self.batch;
+        let t0 = Instant::now();
+        let inputs = ModelInputs::new(image).lidar(lidar).target(target);
+        let w = self
+            .model
+            .forward(&inputs, Mode::Train)?
+            .waypoints()
+            .cloned()
+            .ok_or_else(|| candle_core::Error::Msg("no waypoints".into()))?;
+        let diff = (w - gt)?;
+        let loss = match self.cfg.decoder.kind {
+            DecoderKind::Gru => diff.abs()?.mean_all()?,
+            _ => {
+                let dist = (diff.sqr()?.sum(2)? + 1e-12)?.sqrt()?;
+                (dist.sum(1)?.sum_all()? / dist.dim(0)? as f64)?
+            }
+        };
+        loss.to_scalar::<f32>()?;
+        self.opt.backward_step(&loss)?;
+        Ok(t0.elapsed().as_secs_f64())
+    }
+}
+
+/// Whether `python` can import torch.
+fn torch_importable(python: &Path) -> bool {
+    Command::new(python)
+        .args(["-c", "import torch"])
+        .output()
+        .map(|o| o.status.success())
+        .unwrap_or(false)
+}
+
+#[derive(serde::Deserialize)]
+struct PyResult {
+    forward_ms: Vec<f64>,
+    train_step_s: Vec<f64>,
+    params: usize,
+}
+
+fn pytorch_block(
+    python: &Path,
+    script: &Path,
+    config: &Path,
+    threads: usize,
+    forward_repeats: usize,
+    train_steps: usize,
+    cfg: &ModelBenchConfig,
+) -> Result<PyResult, ModelBenchError> {
+    let out = Command::new(python)
+        .arg(script)
+        .args(["--config", &config.display().to_string()])
+        .args(["--threads", &threads.to_string()])
+        .args(["--forward-repeats", &forward_repeats.to_string()])
+        .args(["--train-steps", &train_steps.to_string()])
+        .args(["--batch", &cfg.batch.to_string()])
+        .args(["--seed", &cfg.seed.to_string()])
+        .output()?;
+    if !out.status.success() {
+        return Err(ModelBenchError::Pytorch(format!(
+            "{} exited with {}: {}",
+            script.display(),
+            out.status,
+            String::from_utf8_lossy(&out.stderr)
+        )));
+    }
+    let text = String::from_utf8_lossy(&out.stdout);
+    text.lines()
+        .rev()
+        .find_map(|l| serde_json::from_str(l).ok())
+        .ok_or_else(|| ModelBenchError::Pytorch(format!("no JSON result in its output: {text}")))
+}
+
+/// Runs the benchmark; `progress` is told what is being measured.
+pub fn run(
+    cfg: &ModelBenchConfig,
+    workdir: &Path,
+    mut progress: impl FnMut(&str),
+) -> Result<ModelBenchReport, ModelBenchError> {
+    let threads = candle_core::utils::get_num_threads();
+    let mut notes = Vec::new();
+    let script = project_root().join("benches").join("model_bench.py");
+    let python: Option<PathBuf> = if cfg.pytorch {
+        match venv_python() {
+            Some(p) if script.is_file() && torch_importable(&p) => Some(p),
+            Some(_) if !script.is_file() => {
+                notes.push(format!(
+                    "{} missing: PyTorch rows skipped",
+                    script.display()
+                ));
+                None
+            }
+            _ => {
+                notes.push(
+                    "torch is not importable from .venv/bin/python: PyTorch rows skipped \
+                     (install it with `.venv/bin/python -m pip install torch`)"
+                        .into(),
+                );
+                None
+            }
+        }
+    } else {
+        None
+    };
+    let mut rows = Vec::new();
+    for preset in &cfg.presets {
+        let train = preset != "paper" || cfg.paper_train;
+        if !train {
+            notes.push(format!(
+                "{preset}: training not timed (about {:.0} GFLOP a sample forward, a batch \
+                 of {} takes minutes a step on 2 cores; --paper-train times it)",
+                crate::model::forward_flops(&ModelConfig::preset(preset)?).gflops(),
+                cfg.batch
+            ));
+        }
+        for &decoder in &cfg.decoders {
+            let mcfg = ModelConfig::preset(preset)?.with_decoder(decoder);
+            let name = decoder_name(decoder);
+            let config_path = workdir.join(format!("{preset}-{name}.json"));
+            std::fs::write(
+                &config_path,
+                serde_json::to_string_pretty(&mcfg).map_err(std::io::Error::other)?,
+            )?;
+            progress(&format!("{preset} {name}: building the candle model"));
+            let mut candle = CandleModel::new(&mcfg, cfg.batch, cfg.seed)?;
+            // Warm-up: first allocations, AdamW's state.
+            candle.forward_ms()?;
+            if train {
+                candle.train_step_s()?;
+            }
+            let steps = if train { cfg.train_steps } else { 0 };
+            let (mut c_fwd, mut c_step, mut p_fwd, mut p_step) =
+                (Vec::new(), Vec::new(), Vec::new(), Vec::new());
+            let mut p_params = 0;
+            for round in 0..cfg.rounds.max(1) {
+                let candle_first = round % 2 == 0;
+                for turn in 0..2 {
+                    if (turn == 0) == candle_first {
+                        progress(&format!(
+                            "{preset} {name}: candle, round {}/{}",
+                            round + 1,
+                            cfg.rounds
+                        ));
+                        for _ in 0..cfg.forward_repeats {
+                            c_fwd.push(candle.forward_ms()?);
+                        }
+                        for _ in 0..steps {
+                            c_step.push(candle.train_step_s()?);
+                        }
+                    } else if let Some(py) = &python {
+                        progress(&format!(
+                            "{preset} {name}: pytorch, round {}/{}",
+                            round + 1,
+                            cfg.rounds
+                        ));
+                        let r = pytorch_block(
+                            py,
+                            &script,
+                            &config_path,
+                            threads,
+                            cfg.forward_repeats,
+                            steps,
+                            cfg,
+                        )?;
+                        p_params = r.params;
+                        p_fwd.extend(r.forward_ms);
+                        p_step.extend(r.train_step_s);
+                    }
+                }
+            }
+            let sps = |v: &[f64]| median(v).map(|s| cfg.batch as f64 / s);
+            rows.push(ModelBenchRow {
+                preset: preset.clone(),
+                decoder: name.into(),
+                framework: Framework::Candle,
+                forward_ms: median(&c_fwd),
+                train_samples_per_s: sps(&c_step),
+                params: candle.params,
+            });
+            if python.is_some() {
+                rows.push(ModelBenchRow {
+                    preset: preset.clone(),
+                    decoder: name.into(),
+                    framework: Framework::Pytorch,
+                    forward_ms: median(&p_fwd),
+                    train_samples_per_s: sps(&p_step),
+                    params: p_params,
+                });
+                if p_params != candle.params {
+                    notes.push(format!(
+                        "{preset} {name}: candle has {} parameters, the PyTorch model {p_params}",
+                        candle.params
+                    ));
+                }
+            }
+        }
+    }
+    Ok(ModelBenchReport {
+        rows,
+        notes,
+        threads,
+        batch: cfg.batch,
+        rounds: cfg.rounds,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn median_of_odd_and_even_counts() {
+        assert_eq!(median(&[]), None);
+        assert_eq!(median(&[3.0, 1.0, 2.0]), Some(2.0));
+        assert_eq!(median(&[4.0, 1.0, 2.0, 3.0]), Some(2.5));
+    }
+}
