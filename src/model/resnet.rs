@@ -12,9 +12,10 @@
 //! stage maps of 64², 32², 16², 8² with `w, 2w, 4w, 8w` channels (`w` = base width,
 //! 64 in torchvision).
 
-use candle_core::{Module, ModuleT, Result, Tensor};
-use candle_nn::{BatchNorm, Conv2d, Conv2dConfig, Init, VarBuilder};
+use candle_core::{Result, Tensor, Var};
+use candle_nn::{Init, VarBuilder};
 
+use super::kernels;
 use super::layers::NORM_EPS;
 
 /// torchvision's convolution init: `kaiming_normal_(mode="fan_out", nonlinearity="relu")`.
@@ -24,6 +25,22 @@ const CONV_INIT: Init = Init::Kaiming {
     non_linearity: candle_nn::init::NonLinearity::ReLU,
 };
 
+/// A bias-free convolution (`nn.Conv2d(..., bias=False)`: `weight`), run by our
+/// im2col + GEMM kernel ([`kernels::conv2d`]; candle's own convolution gradients
+/// were most of a training step).
+#[derive(Clone, Debug)]
+struct Conv {
+    weight: Tensor,
+    stride: usize,
+    padding: usize,
+}
+
+impl Conv {
+    fn forward(&self, xs: &Tensor) -> Result<Tensor> {
+        kernels::conv2d(xs, &self.weight, self.padding, self.stride)
+    }
+}
+
 fn conv(
     c_in: usize,
     c_out: usize,
@@ -31,30 +48,75 @@ fn conv(
     stride: usize,
     padding: usize,
     vb: VarBuilder,
-) -> Result<Conv2d> {
+) -> Result<Conv> {
     let weight = vb.get_with_hints((c_out, c_in, kernel, kernel), "weight", CONV_INIT)?;
-    let cfg = Conv2dConfig {
-        padding,
+    Ok(Conv {
+        weight,
         stride,
-        ..Default::default()
-    };
-    Ok(Conv2d::new(weight, None, cfg))
+        padding,
+    })
+}
+
+/// `nn.BatchNorm2d` (`weight`, `bias`, `running_mean`, `running_var`; momentum 0.1,
+/// the running variance unbiased as PyTorch's and candle's), training mode by our
+/// one-pass kernel with the following ReLU fused where there is one.
+#[derive(Clone, Debug)]
+struct BatchNorm {
+    weight: Tensor,
+    bias: Tensor,
+    // Variables of the store, so they are saved and loaded with the weights.
+    running_mean: Var,
+    running_var: Var,
+}
+
+const BN_MOMENTUM: f64 = 0.1;
+
+impl BatchNorm {
+    fn forward(&self, xs: &Tensor, train: bool, relu: bool) -> Result<Tensor> {
+        if !train {
+            // y = x·γ/√(var + ε) + (β − mean·γ/√(var + ε)), per channel.
+            let scale = (&self.weight / (self.running_var.as_tensor() + NORM_EPS)?.sqrt()?)?;
+            let shift = (&self.bias - (self.running_mean.as_tensor() * &scale)?)?;
+            let c = scale.dim(0)?;
+            let ys = xs
+                .broadcast_mul(&scale.reshape((1, c, 1, 1))?)?
+                .broadcast_add(&shift.reshape((1, c, 1, 1))?)?;
+            return if relu { ys.relu() } else { Ok(ys) };
+        }
+        let (ys, stats) = kernels::batch_norm_train(xs, &self.weight, &self.bias, NORM_EPS, relu)?;
+        let m = (xs.elem_count() / xs.dim(1)?) as f64;
+        let dev = xs.device();
+        let mean = Tensor::new(stats.mean.as_slice(), dev)?;
+        let var = Tensor::new(stats.var.as_slice(), dev)?;
+        self.running_mean.set(
+            &((self.running_mean.as_tensor() * (1.0 - BN_MOMENTUM))? + (mean * BN_MOMENTUM)?)?,
+        )?;
+        let unbiased = BN_MOMENTUM * m / (m - 1.0).max(1.0);
+        self.running_var
+            .set(&((self.running_var.as_tensor() * (1.0 - BN_MOMENTUM))? + (var * unbiased)?)?)?;
+        Ok(ys)
+    }
 }
 
 fn batch_norm(c: usize, vb: VarBuilder) -> Result<BatchNorm> {
-    // candle's batch norm keeps running statistics as variables of the store, so they
-    // are saved and loaded with the weights (PyTorch's `running_mean`/`running_var`).
-    candle_nn::batch_norm(c, NORM_EPS, vb)
+    let running_mean = vb.get_with_hints(c, "running_mean", Init::Const(0.0))?;
+    let running_var = vb.get_with_hints(c, "running_var", Init::Const(1.0))?;
+    Ok(BatchNorm {
+        weight: vb.get_with_hints(c, "weight", Init::Const(1.0))?,
+        bias: vb.get_with_hints(c, "bias", Init::Const(0.0))?,
+        running_mean: Var::from_tensor(&running_mean)?,
+        running_var: Var::from_tensor(&running_var)?,
+    })
 }
 
 /// torchvision's `BasicBlock`: two 3×3 convolutions with a shortcut.
 #[derive(Clone, Debug)]
 struct BasicBlock {
-    conv1: Conv2d,
+    conv1: Conv,
     bn1: BatchNorm,
-    conv2: Conv2d,
+    conv2: Conv,
     bn2: BatchNorm,
-    downsample: Option<(Conv2d, BatchNorm)>,
+    downsample: Option<(Conv, BatchNorm)>,
 }
 
 impl BasicBlock {
@@ -78,15 +140,13 @@ impl BasicBlock {
     }
 
     fn forward_t(&self, xs: &Tensor, train: bool) -> Result<Tensor> {
-        let ys = self.conv1.forward(xs)?;
-        let ys = self.bn1.forward_t(&ys, train)?.relu()?;
-        let ys = self.conv2.forward(&ys)?;
-        let ys = self.bn2.forward_t(&ys, train)?;
+        let ys = self.bn1.forward(&self.conv1.forward(xs)?, train, true)?;
+        let ys = self.bn2.forward(&self.conv2.forward(&ys)?, train, false)?;
         let shortcut = match &self.downsample {
-            Some((c, bn)) => bn.forward_t(&c.forward(xs)?, train)?,
+            Some((c, bn)) => bn.forward(&c.forward(xs)?, train, false)?,
             None => xs.clone(),
         };
-        (ys + shortcut)?.relu()
+        kernels::add_relu(&ys, &shortcut)
     }
 }
 
@@ -103,7 +163,7 @@ pub(crate) fn blocks_per_stage(depth: usize) -> Option<[usize; 4]> {
 /// caller (the Transfuser backbone) can act between stages.
 #[derive(Clone, Debug)]
 pub struct ResNet {
-    conv1: Conv2d,
+    conv1: Conv,
     bn1: BatchNorm,
     layers: [Vec<BasicBlock>; 4],
 }
@@ -143,9 +203,8 @@ impl ResNet {
 
     /// conv1, bn1, ReLU, 3×3/2 max-pool: `[B, c_in, H, W]` → `[B, w, H/4, W/4]`.
     pub fn stem(&self, xs: &Tensor, train: bool) -> Result<Tensor> {
-        let xs = self.conv1.forward(xs)?;
-        let xs = self.bn1.forward_t(&xs, train)?.relu()?;
-        max_pool_3x3_s2_p1_nonneg(&xs)
+        let xs = self.bn1.forward(&self.conv1.forward(xs)?, train, true)?;
+        kernels::max_pool_3x3_s2_p1(&xs)
     }
 
     /// Stage `i` (0-based: torchvision's `layer{i+1}`).
@@ -168,44 +227,6 @@ impl ResNet {
     }
 }
 
-/// `nn.MaxPool2d(kernel_size=3, stride=2, padding=1)` for inputs that are ≥ 0.
-///
-/// candle's `max_pool2d` has no padding and its backward needs kernel = stride, so
-/// this is built from differentiable ops: pad, then take the maximum of the three
-/// row offsets and then of the three column offsets (a 3×3 max is separable). The
-/// pad is zeros instead of PyTorch's −∞, which gives the same result because the
-/// stem's max-pool always follows a ReLU.
-fn max_pool_3x3_s2_p1_nonneg(xs: &Tensor) -> Result<Tensor> {
-    let xs = max_3_s2_p1_along(xs, 2)?;
-    max_3_s2_p1_along(&xs, 3)
-}
-
-/// Window-3, stride-2, pad-1 max along `dim` (2 or 3) of a `[B, C, H, W]` tensor.
-fn max_3_s2_p1_along(xs: &Tensor, dim: usize) -> Result<Tensor> {
-    let n = xs.dim(dim)?;
-    let out = (n.max(1) - 1) / 2 + 1;
-    // Offsets 0, 1, 2 each take `out` elements 2 apart from the padded axis; reading
-    // them as `[out, 2]` pairs and keeping the first needs 2·out + 2 padded elements.
-    let padded = xs.pad_with_zeros(dim, 1, 2 * out + 1 - n)?;
-    let mut dims = padded.dims().to_vec();
-    let mut best: Option<Tensor> = None;
-    for offset in 0..3 {
-        let taken = padded.narrow(dim, offset, 2 * out)?;
-        dims[dim] = out;
-        let mut pairs = dims.clone();
-        pairs.insert(dim + 1, 2);
-        let every_second = taken
-            .reshape(pairs)?
-            .narrow(dim + 1, 0, 1)?
-            .squeeze(dim + 1)?;
-        best = Some(match best {
-            Some(b) => b.maximum(&every_second)?,
-            None => every_second,
-        });
-    }
-    best.ok_or_else(|| candle_core::Error::Msg("empty max-pool window".into()))
-}
-
 #[cfg(test)]
 mod tests {
     use candle_core::{DType, Device, Var};
@@ -218,7 +239,7 @@ mod tests {
         let dev = Device::Cpu;
         for (h, w) in [(8, 8), (7, 9), (5, 6)] {
             let xs = Tensor::rand(0f32, 1f32, (2, 3, h, w), &dev).unwrap();
-            let ours = max_pool_3x3_s2_p1_nonneg(&xs).unwrap();
+            let ours = kernels::max_pool_3x3_s2_p1(&xs).unwrap();
             // Reference: pad with zeros (exact for ≥ 0 input), then candle's unpadded pool.
             let padded = xs
                 .pad_with_zeros(2, 1, 1)
@@ -238,7 +259,7 @@ mod tests {
         }
         // And it can be trained through.
         let x = Var::rand(0f32, 1f32, (1, 1, 6, 6), &dev).unwrap();
-        let y = max_pool_3x3_s2_p1_nonneg(x.as_tensor()).unwrap();
+        let y = kernels::max_pool_3x3_s2_p1(x.as_tensor()).unwrap();
         let g = y.sum_all().unwrap().backward().unwrap();
         let gx = g.get(x.as_tensor()).unwrap().sum_all().unwrap();
         assert!(gx.to_scalar::<f32>().unwrap() >= 9.0);

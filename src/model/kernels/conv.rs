@@ -1,0 +1,482 @@
+//! 2-D convolution without bias or groups (the ResNets' only kind), as im2col +
+//! GEMM with the `gemm` crate candle itself uses, forward and backward.
+//!
+//! Per sample, with `K = c_in·kh·kw` and `N = oh·ow`:
+//! - forward: `col [K, N] = im2col(x)`, `y [c_out, N] = W [c_out, K] · col`;
+//! - weight gradient: `dW += dy · colᵀ`, summed over the batch;
+//! - input gradient: `dcol = Wᵀ · dy`, `dx = col2im(dcol)`.
+//!
+//! Samples are spread over the pool's threads (each with its own column buffer and
+//! its own `dW` accumulator, summed at the end); a batch smaller than the pool runs
+//! its GEMMs multi-threaded instead. A 1×1 stride-1 convolution reads the input as
+//! its own column matrix.
+
+use candle_core::{CpuStorage, CustomOp2, CustomOp3, Layout, Result, Shape, Tensor};
+use gemm::Parallelism;
+use rayon::prelude::*;
+
+use super::{ours, slice, threads};
+
+/// Sizes of one convolution.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+struct Geom {
+    b: usize,
+    c_in: usize,
+    h: usize,
+    w: usize,
+    c_out: usize,
+    kh: usize,
+    kw: usize,
+    stride: usize,
+    pad: usize,
+    oh: usize,
+    ow: usize,
+}
+
+impl Geom {
+    fn new(x: &Layout, k: &Layout, stride: usize, pad: usize) -> Result<Self> {
+        let (b, c_in, h, w) = x.shape().dims4()?;
+        let (c_out, kc, kh, kw) = k.shape().dims4()?;
+        if kc != c_in {
+            candle_core::bail!("conv2d: input has {c_in} channels, the kernel {kc}")
+        }
+        if h + 2 * pad < kh || w + 2 * pad < kw || stride == 0 {
+            candle_core::bail!("conv2d: a {kh}×{kw} kernel does not fit a {h}×{w} input")
+        }
+        Ok(Self {
+            b,
+            c_in,
+            h,
+            w,
+            c_out,
+            kh,
+            kw,
+            stride,
+            pad,
+            oh: (h + 2 * pad - kh) / stride + 1,
+            ow: (w + 2 * pad - kw) / stride + 1,
+        })
+    }
+
+    fn k(&self) -> usize {
+        self.c_in * self.kh * self.kw
+    }
+
+    fn n(&self) -> usize {
+        self.oh * self.ow
+    }
+
+    fn x_len(&self) -> usize {
+        self.c_in * self.h * self.w
+    }
+
+    fn y_len(&self) -> usize {
+        self.c_out * self.n()
+    }
+
+    /// The input is its own column matrix.
+    fn is_pointwise(&self) -> bool {
+        self.kh == 1 && self.kw == 1 && self.stride == 1 && self.pad == 0
+    }
+
+    /// Output columns `ox` whose input column `ox·s + kx − pad` is inside the image.
+    fn valid_cols(&self, kx: usize) -> (usize, usize) {
+        let (s, p) = (self.stride, self.pad);
+        // ox·s + kx ≥ p  ⇔  ox ≥ ⌈(p − kx) / s⌉
+        let lo = if kx >= p { 0 } else { (p - kx).div_ceil(s) };
+        // ox·s + kx − p ≤ w − 1  ⇔  ox ≤ (w − 1 + p − kx) / s
+        let hi = if self.w + p > kx {
+            ((self.w - 1 + p - kx) / s + 1).min(self.ow)
+        } else {
+            0
+        };
+        (lo.min(hi), hi)
+    }
+}
+
+/// `col [K, N]` of one sample `x [c_in, h, w]`.
+fn im2col(g: &Geom, x: &[f32], col: &mut [f32]) {
+    let n = g.n();
+    let (s, p) = (g.stride, g.pad);
+    let mut row = 0;
+    for ci in 0..g.c_in {
+        let plane = &x[ci * g.h * g.w..(ci + 1) * g.h * g.w];
+        for ky in 0..g.kh {
+            for kx in 0..g.kw {
+                let dst = &mut col[row * n..(row + 1) * n];
+                row += 1;
+                let (lo, hi) = g.valid_cols(kx);
+                for oy in 0..g.oh {
+                    let out = &mut dst[oy * g.ow..(oy + 1) * g.ow];
+                    let iy = (oy * s + ky) as isize - p as isize;
+                    if iy < 0 || iy >= g.h as isize || lo >= hi {
+                        out.fill(0.0);
+                        continue;
+                    }
+                    let src = &plane[iy as usize * g.w..(iy as usize + 1) * g.w];
+                    out[..lo].fill(0.0);
+                    out[hi..].fill(0.0);
+                    let ix0 = lo * s + kx - p;
+                    if s == 1 {
+                        out[lo..hi].copy_from_slice(&src[ix0..ix0 + hi - lo]);
+                    } else {
+                        for (o, v) in out[lo..hi].iter_mut().zip(src[ix0..].iter().step_by(s)) {
+                            *o = *v;
+                        }
+                    }
+                }
+            }
+        }
+    }
+}
+
+/// `dx [c_in, h, w] += col2im(dcol [K, N])`.
+fn col2im(g: &Geom, dcol: &[f32], dx: &mut [f32]) {
+    let n = g.n();
+    let (s, p) = (g.stride, g.pad);
+    let mut row = 0;
+    for ci in 0..g.c_in {
+        let plane = &mut dx[ci * g.h * g.w..(ci + 1) * g.h * g.w];
+        for ky in 0..g.kh {
+            for kx in 0..g.kw {
+                let src = &dcol[row * n..(row + 1) * n];
+                row += 1;
+                let (lo, hi) = g.valid_cols(kx);
+                if lo >= hi {
+                    continue;
+                }
+                for oy in 0..g.oh {
+                    let iy = (oy * s + ky) as isize - p as isize;
+                    if iy < 0 || iy >= g.h as isize {
+                        continue;
+                    }
+                    let dst = &mut plane[iy as usize * g.w..(iy as usize + 1) * g.w];
+                    let inp = &src[oy * g.ow + lo..oy * g.ow + hi];
+                    let ix0 = lo * s + kx - p;
+                    if s == 1 {
+                        for (d, v) in dst[ix0..ix0 + hi - lo].iter_mut().zip(inp) {
+                            *d += *v;
+                        }
+                    } else {
+                        for (d, v) in dst[ix0..].iter_mut().step_by(s).zip(inp) {
+                            *d += *v;
+                        }
+                    }
+                }
+            }
+        }
+    }
+}
+
+/// Row-major `dst [m, n] (+)= lhs [m, k] · rhs [k, n]`, each matrix given by its
+/// pointer and (row, column) strides.
+#[allow(clippy::too_many_arguments)]
+fn matmul(
+    m: usize,
+    n: usize,
+    k: usize,
+    dst: &mut [f32],
+    accumulate: bool,
+    lhs: &[f32],
+    lhs_strides: (usize, usize),
+    rhs: &[f32],
+    rhs_strides: (usize, usize),
+    par: Parallelism,
+) {
+    debug_assert!(dst.len() >= m * n);
+    debug_assert!(
+        m == 0 || k == 0 || lhs.len() > (m - 1) * lhs_strides.0 + (k - 1) * lhs_strides.1
+    );
+    debug_assert!(
+        k == 0 || n == 0 || rhs.len() > (k - 1) * rhs_strides.0 + (n - 1) * rhs_strides.1
+    );
+    // SAFETY: the asserted lengths cover every element the strides address; dst is
+    // exclusively borrowed and does not alias lhs or rhs.
+    unsafe {
+        gemm::gemm(
+            m,
+            n,
+            k,
+            dst.as_mut_ptr(),
+            1,
+            n as isize,
+            accumulate,
+            lhs.as_ptr(),
+            lhs_strides.1 as isize,
+            lhs_strides.0 as isize,
+            rhs.as_ptr(),
+            rhs_strides.1 as isize,
+            rhs_strides.0 as isize,
+            1.0,
+            1.0,
+            false,
+            false,
+            false,
+            par,
+        )
+    }
+}
+
+/// GEMM parallelism for a batch of `b`: samples go to threads when there are enough
+/// of them, otherwise each GEMM is split.
+fn gemm_par(b: usize) -> Parallelism {
+    let t = threads();
+    if b >= t || t == 1 {
+        Parallelism::None
+    } else {
+        Parallelism::Rayon(t)
+    }
+}
+
+/// The forward op: `(x, kernel) → y`.
+struct Conv2d {
+    stride: usize,
+    pad: usize,
+}
+
+impl CustomOp2 for Conv2d {
+    fn name(&self) -> &'static str {
+        "tat-conv2d"
+    }
+
+    fn cpu_fwd(
+        &self,
+        xs: &CpuStorage,
+        xl: &Layout,
+        ks: &CpuStorage,
+        kl: &Layout,
+    ) -> Result<(CpuStorage, Shape)> {
+        let g = Geom::new(xl, kl, self.stride, self.pad)?;
+        let x = slice(xs, xl, "conv2d")?;
+        let w = slice(ks, kl, "conv2d kernel")?;
+        let (k, n) = (g.k(), g.n());
+        let mut y = vec![0f32; g.b * g.y_len()];
+        let par = gemm_par(g.b);
+        y.par_chunks_mut(g.y_len().max(1))
+            .zip(x.par_chunks(g.x_len().max(1)))
+            .for_each_init(Vec::new, |col: &mut Vec<f32>, (y, x)| {
+                let cols: &[f32] = if g.is_pointwise() {
+                    x
+                } else {
+                    col.resize(k * n, 0.0);
+                    im2col(&g, x, col);
+                    col
+                };
+                matmul(g.c_out, n, k, y, false, w, (k, 1), cols, (n, 1), par);
+            });
+        Ok((CpuStorage::F32(y), Shape::from((g.b, g.c_out, g.oh, g.ow))))
+    }
+
+    fn bwd(
+        &self,
+        x: &Tensor,
+        kernel: &Tensor,
+        _y: &Tensor,
+        dy: &Tensor,
+    ) -> Result<(Option<Tensor>, Option<Tensor>)> {
+        let dy = dy.contiguous()?;
+        let want_dx = x.track_op();
+        let both = x.apply_op3_no_bwd(
+            kernel,
+            &dy,
+            &Conv2dBackward {
+                stride: self.stride,
+                pad: self.pad,
+                want_dx,
+            },
+        )?;
+        let nx = if want_dx { x.elem_count() } else { 0 };
+        let dk = both
+            .narrow(0, nx, kernel.elem_count())?
+            .reshape(kernel.shape())?;
+        let dx = if want_dx {
+            Some(both.narrow(0, 0, nx)?.reshape(x.shape())?)
+        } else {
+            None
+        };
+        Ok((dx, Some(dk)))
+    }
+}
+
+/// Both gradients in one pass over the batch: `(x, kernel, dy) → [dx…, dW…]`, flat
+/// (`dx` left out when the input needs none, e.g. the image itself).
+struct Conv2dBackward {
+    stride: usize,
+    pad: usize,
+    want_dx: bool,
+}
+
+impl CustomOp3 for Conv2dBackward {
+    fn name(&self) -> &'static str {
+        "tat-conv2d-backward"
+    }
+
+    fn cpu_fwd(
+        &self,
+        xs: &CpuStorage,
+        xl: &Layout,
+        ks: &CpuStorage,
+        kl: &Layout,
+        gs: &CpuStorage,
+        gl: &Layout,
+    ) -> Result<(CpuStorage, Shape)> {
+        let g = Geom::new(xl, kl, self.stride, self.pad)?;
+        if gl.shape().dims() != [g.b, g.c_out, g.oh, g.ow] {
+            candle_core::bail!("conv2d backward: gradient of shape {:?}", gl.shape())
+        }
+        let x = slice(xs, xl, "conv2d backward")?;
+        let w = slice(ks, kl, "conv2d backward kernel")?;
+        let dy = slice(gs, gl, "conv2d backward gradient")?;
+        let (k, n) = (g.k(), g.n());
+        let nx = if self.want_dx { g.b * g.x_len() } else { 0 };
+        let mut dx = vec![0f32; nx];
+        // Contiguous runs of samples, one per thread.
+        let chunks = threads().min(g.b).max(1);
+        let per = g.b.div_ceil(chunks);
+        let mut dx_parts: Vec<&mut [f32]> = if self.want_dx {
+            dx.chunks_mut(per * g.x_len()).collect()
+        } else {
+            Vec::new()
+        };
+        dx_parts.resize_with(g.b.div_ceil(per), || &mut []);
+        let par = gemm_par(g.b);
+        let partials: Vec<Vec<f32>> = dx_parts
+            .into_par_iter()
+            .enumerate()
+            .map(|(c, dx_part)| {
+                let mut dw = vec![0f32; g.c_out * k];
+                let mut col = Vec::new();
+                let mut dcol = Vec::new();
+                for b in c * per..((c + 1) * per).min(g.b) {
+                    let xb = &x[b * g.x_len()..(b + 1) * g.x_len()];
+                    let gb = &dy[b * g.y_len()..(b + 1) * g.y_len()];
+                    let cols: &[f32] = if g.is_pointwise() {
+                        xb
+                    } else {
+                        col.resize(k * n, 0.0);
+                        im2col(&g, xb, &mut col);
+                        &col
+                    };
+                    // dW [c_out, K] += dy [c_out, N] · colᵀ [N, K]
+                    matmul(g.c_out, k, n, &mut dw, true, gb, (n, 1), cols, (1, n), par);
+                    if self.want_dx {
+                        let local = b - c * per;
+                        let dxb = &mut dx_part[local * g.x_len()..(local + 1) * g.x_len()];
+                        // dcol [K, N] = Wᵀ [K, c_out] · dy [c_out, N]
+                        if g.is_pointwise() {
+                            matmul(k, n, g.c_out, dxb, false, w, (1, k), gb, (n, 1), par);
+                        } else {
+                            dcol.resize(k * n, 0.0);
+                            matmul(k, n, g.c_out, &mut dcol, false, w, (1, k), gb, (n, 1), par);
+                            col2im(&g, &dcol, dxb);
+                        }
+                    }
+                }
+                dw
+            })
+            .collect();
+        let mut out = dx;
+        let mut dw = vec![0f32; g.c_out * k];
+        for p in &partials {
+            for (a, b) in dw.iter_mut().zip(p) {
+                *a += *b;
+            }
+        }
+        out.extend_from_slice(&dw);
+        let len = out.len();
+        Ok((CpuStorage::F32(out), Shape::from(len)))
+    }
+}
+
+/// `x [B, c_in, H, W]` convolved with `kernel [c_out, c_in, kh, kw]` (no bias, no
+/// groups, dilation 1), as `Tensor::conv2d(kernel, padding, stride, 1, 1)`.
+pub(crate) fn conv2d(x: &Tensor, kernel: &Tensor, padding: usize, stride: usize) -> Result<Tensor> {
+    if !ours(x) || !ours(kernel) {
+        return x.conv2d(kernel, padding, stride, 1, 1);
+    }
+    x.contiguous()?.apply_op2(
+        &kernel.contiguous()?,
+        Conv2d {
+            stride,
+            pad: padding,
+        },
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use candle_core::{Device, Var};
+
+    use super::super::test_util::rel_diff;
+    use super::*;
+
+    /// Values and both gradients against candle's conv2d, for the ResNets' kinds of
+    /// convolution and some odd ones.
+    #[test]
+    fn matches_candle_values_and_gradients() {
+        let dev = Device::Cpu;
+        // (b, c_in, h, w, c_out, k, stride, pad)
+        let cases = [
+            (2, 3, 13, 11, 4, 7, 2, 3),
+            (3, 4, 8, 8, 5, 3, 1, 1),
+            (2, 4, 9, 7, 6, 3, 2, 1),
+            (2, 5, 6, 6, 3, 1, 1, 0),
+            (3, 4, 7, 7, 6, 1, 2, 0),
+            (1, 2, 5, 5, 3, 3, 1, 0),
+            (2, 2, 5, 5, 2, 3, 3, 2),
+        ];
+        // (candle's own input gradient takes its output padding from the height
+        // only, so a strided case whose width rounds differently fails there, not
+        // here: the cases above avoid that.)
+        for (b, ci, h, w, co, k, s, p) in cases {
+            let what = format!("b{b} c{ci}→{co} {h}×{w} k{k} s{s} p{p}");
+            let x = Var::rand(-1f32, 1f32, (b, ci, h, w), &dev).unwrap();
+            let kern = Var::rand(-1f32, 1f32, (co, ci, k, k), &dev).unwrap();
+            let ours = conv2d(x.as_tensor(), kern.as_tensor(), p, s).unwrap();
+            let theirs = x.as_tensor().conv2d(kern.as_tensor(), p, s, 1, 1).unwrap();
+            assert!(rel_diff(&ours, &theirs) < 1e-5, "{what}: values");
+            // A weighted sum, so that every output position has its own gradient.
+            let wts = Tensor::rand(-1f32, 1f32, ours.shape(), &dev).unwrap();
+            let g_ours = (ours * &wts)
+                .unwrap()
+                .sum_all()
+                .unwrap()
+                .backward()
+                .unwrap();
+            let g_theirs = (theirs * &wts)
+                .unwrap()
+                .sum_all()
+                .unwrap()
+                .backward()
+                .unwrap();
+            for (name, v) in [("input", &x), ("kernel", &kern)] {
+                let a = g_ours.get(v.as_tensor()).unwrap();
+                let e = g_theirs.get(v.as_tensor()).unwrap();
+                assert!(rel_diff(a, e) < 1e-5, "{what}: {name} gradient");
+            }
+        }
+    }
+
+    #[test]
+    fn no_input_gradient_for_a_constant_input() {
+        let dev = Device::Cpu;
+        let x = Tensor::rand(0f32, 1f32, (2, 3, 8, 8), &dev).unwrap();
+        let kern = Var::rand(-1f32, 1f32, (4, 3, 3, 3), &dev).unwrap();
+        let y = conv2d(&x, kern.as_tensor(), 1, 2).unwrap();
+        let g = y.sum_all().unwrap().backward().unwrap();
+        assert!(g.get(&x).is_none());
+        let expected = x
+            .conv2d(kern.as_tensor(), 1, 2, 1, 1)
+            .unwrap()
+            .sum_all()
+            .unwrap()
+            .backward()
+            .unwrap();
+        assert!(
+            rel_diff(
+                g.get(kern.as_tensor()).unwrap(),
+                expected.get(kern.as_tensor()).unwrap()
+            ) < 1e-5
+        );
+    }
+}

@@ -1,0 +1,64 @@
+//! Our own CPU kernels for the ResNet trunks, as candle custom ops with their
+//! backward passes: convolution (im2col + GEMM, both gradients), training-mode batch
+//! norm (optionally fused with the ReLU after it), the residual add + ReLU, and the
+//! stem's 3×3/2 max-pool.
+//!
+//! Why: a compact TAT-CT training step (batch 16, 128×128, 2 cores) spent most of its
+//! time in candle 0.11.1's convolutions: its `conv_transpose2d` (the input gradient
+//! of every convolution) is a direct loop of `c_in`-long dot products, its kernel
+//! gradient re-runs the tiled forward on transposed tensors, and its batch norm is
+//! a dozen element-wise passes forward and as many backward (`tat-sumo bench model`
+//! measured candle 14–17× slower than PyTorch on the same graph before these
+//! kernels; the numbers after them are in that bench's output).
+//!
+//! Every op here takes `f32` tensors on the CPU, NCHW, and is tested against
+//! candle's own ops (values and gradients) in this module's tests; the callers
+//! ([`conv2d`], [`batch_norm_train`], …) fall back to candle's ops for any other
+//! dtype or device.
+
+mod conv;
+mod norm;
+mod pool;
+
+pub(crate) use conv::conv2d;
+pub(crate) use norm::{add_relu, batch_norm_train};
+pub(crate) use pool::max_pool_3x3_s2_p1;
+
+use candle_core::{CpuStorage, DType, Device, Layout, Result, Tensor};
+
+/// Whether our kernels apply: `f32` on the CPU.
+fn ours(t: &Tensor) -> bool {
+    t.dtype() == DType::F32 && matches!(t.device(), Device::Cpu)
+}
+
+/// The `f32` data of a contiguous storage, from its layout's offset.
+fn slice<'a>(s: &'a CpuStorage, l: &Layout, what: &str) -> Result<&'a [f32]> {
+    let data = s.as_slice::<f32>()?;
+    match l.contiguous_offsets() {
+        Some((a, b)) => Ok(&data[a..b]),
+        None => candle_core::bail!("{what}: input is not contiguous"),
+    }
+}
+
+/// Threads of the pool our kernels run on (rayon's global pool, as candle's own
+/// convolutions).
+fn threads() -> usize {
+    rayon::current_num_threads().max(1)
+}
+
+#[cfg(test)]
+pub(crate) mod test_util {
+    use candle_core::Tensor;
+
+    /// The largest absolute difference, relative to the larger magnitude (at least 1).
+    pub(crate) fn rel_diff(a: &Tensor, b: &Tensor) -> f32 {
+        assert_eq!(a.dims(), b.dims());
+        let a = a.flatten_all().unwrap().to_vec1::<f32>().unwrap();
+        let b = b.flatten_all().unwrap().to_vec1::<f32>().unwrap();
+        let scale = a.iter().chain(&b).fold(1f32, |m, v| m.max(v.abs()));
+        a.iter()
+            .zip(&b)
+            .fold(0f32, |m, (x, y)| m.max((x - y).abs()))
+            / scale
+    }
+}
