@@ -11,6 +11,7 @@ fn main() -> ExitCode {
     unsafe {
         libc::signal(libc::SIGPIPE, libc::SIG_DFL);
     }
+    tat_sumo::model::init_cpu_threads();
     let cli = tat_sumo::cli::Cli::parse();
     tracing_subscriber::fmt()
         .with_env_filter(

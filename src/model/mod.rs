@@ -73,3 +73,20 @@ pub use driving::{DrivingModel, Mode, ModelInputs, Prediction};
 pub use error::ModelError;
 pub use flops::{forward_flops, FlopCount};
 pub use weights::{load, save};
+
+/// Runs candle's element-wise CPU ops on the calling thread (`CANDLE_NUM_THREADS=1`)
+/// unless the environment says otherwise; convolutions, GEMMs and our kernels keep
+/// rayon's pool of all cores. Call before any tensor op (first thing in `main`).
+///
+/// Why: candle 0.11.1 splits every element-wise op of ≥ 64 Ki elements over a
+/// pool whose threads spin-wait for work and for each other. On 2 cores shared with
+/// other work (and with rayon's threads) a compact TAT-CT training step spent a
+/// third of its samples in that spin (`BarrierGuard::drop`); `tat-sumo bench model`
+/// measured 9.6–11.5 samples/s with the pool and 25.4–26.5 without it
+/// (batch-1 forward 23–36 ms against 15–17 ms), interleaved runs on this machine.
+pub fn init_cpu_threads() {
+    if std::env::var_os("CANDLE_NUM_THREADS").is_none() {
+        // Edition 2021: set_var is safe; called before any thread is started.
+        std::env::set_var("CANDLE_NUM_THREADS", "1");
+    }
+}
