@@ -179,10 +179,10 @@ impl CustomOp3 for BatchNormBackward {
                 for n in 0..b {
                     let base = (n * c + ch) * hw;
                     let (mut a, mut bb) = (0f32, 0f32);
-                    for i in base..base + hw {
+                    for (i, &xi) in x.iter().enumerate().skip(base).take(hw) {
                         let gi = g(i);
                         a += gi;
-                        bb += gi * (x[i] - mu) * is;
+                        bb += gi * (xi - mu) * is;
                     }
                     sg += a as f64;
                     sgx += bb as f64;
