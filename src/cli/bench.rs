@@ -226,17 +226,7 @@ pub fn run(args: BenchArgs) -> anyhow::Result<ExitCode> {
             json,
         } => {
             let net_path = resolve_net(&net);
-            let routes = routes.unwrap_or_else(|| {
-                let stem = net_path
-                    .file_stem()
-                    .and_then(|s| s.to_str())
-                    .unwrap_or("net")
-                    .trim_end_matches(".net")
-                    .to_string();
-                crate::provision::project_root()
-                    .join("routes")
-                    .join(format!("{stem}_short.xml"))
-            });
+            let routes = routes.unwrap_or_else(|| super::net::default_routes(&net_path));
             let mut cfg = SensorBenchConfig::new(net_path, routes);
             cfg.route = route;
             cfg.worlds = worlds;
