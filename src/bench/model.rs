@@ -10,7 +10,8 @@
 //! The machine's speed drifts (up to 2× within minutes), so candle and PyTorch are
 //! measured in interleaved rounds (the order alternating) and the medians over all
 //! rounds are reported. PyTorch gets the same 2 threads as candle's pool
-//! (`torch.set_num_threads`). The PyTorch rows need torch in the project's `.venv`
+//! (`torch.set_num_threads`), and runs with its default and with passive OpenMP
+//! waiting, its better result counting (see [`TORCH_WAIT_POLICIES`]). The PyTorch rows need torch in the project's `.venv`
 //! (`scripts/setup.sh` does not install it; `.venv/bin/python -m pip install torch`);
 //! without it they are skipped with a note.
 
@@ -42,6 +43,8 @@ pub struct ModelBenchConfig {
     pub paper_train: bool,
     /// Run the PyTorch rows (when torch is importable).
     pub pytorch: bool,
+    /// Also time candle with its own ops only (our kernels off).
+    pub stock: bool,
     pub seed: u64,
 }
 
@@ -56,6 +59,7 @@ impl Default for ModelBenchConfig {
             batch: 16,
             paper_train: false,
             pytorch: true,
+            stock: false,
             seed: 0,
         }
     }
@@ -64,7 +68,11 @@ impl Default for ModelBenchConfig {
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "lowercase")]
 pub enum Framework {
+    /// candle with our kernels (`model::kernels`), as `tat-sumo train` runs.
     Candle,
+    /// candle's own ops only (`--stock`): the model as it ran before our kernels.
+    #[serde(rename = "candle-stock")]
+    CandleStock,
     Pytorch,
 }
 
@@ -232,8 +240,17 @@ struct PyResult {
     params: usize,
 }
 
+/// PyTorch's OpenMP threads spin-wait for work by default, which on 2 cores shared
+/// with other processes made its training step 2–5× slower than with
+/// `OMP_WAIT_POLICY=PASSIVE` (and a quiet machine the other way round), so every
+/// round runs both and PyTorch's row is the better of the two for each number: the
+/// comparison is against PyTorch at its best here.
+const TORCH_WAIT_POLICIES: [Option<&str>; 2] = [None, Some("PASSIVE")];
+
+#[allow(clippy::too_many_arguments)]
 fn pytorch_block(
     python: &Path,
+    wait_policy: Option<&str>,
     script: &Path,
     config: &Path,
     threads: usize,
@@ -241,7 +258,11 @@ fn pytorch_block(
     train_steps: usize,
     cfg: &ModelBenchConfig,
 ) -> Result<PyResult, ModelBenchError> {
-    let out = Command::new(python)
+    let mut cmd = Command::new(python);
+    if let Some(p) = wait_policy {
+        cmd.env("OMP_WAIT_POLICY", p);
+    }
+    let out = cmd
         .arg(script)
         .args(["--config", &config.display().to_string()])
         .args(["--threads", &threads.to_string()])
@@ -322,43 +343,77 @@ pub fn run(
             if train {
                 candle.train_step_s()?;
             }
+            if cfg.stock {
+                crate::model::kernels::set_enabled(false);
+                let r = candle.forward_ms();
+                crate::model::kernels::set_enabled(true);
+                r?;
+            }
             let steps = if train { cfg.train_steps } else { 0 };
-            let (mut c_fwd, mut c_step, mut p_fwd, mut p_step) =
-                (Vec::new(), Vec::new(), Vec::new(), Vec::new());
+            let (mut c_fwd, mut c_step) = (Vec::new(), Vec::new());
+            let mut p_fwd = vec![Vec::new(); TORCH_WAIT_POLICIES.len()];
+            let mut p_step = vec![Vec::new(); TORCH_WAIT_POLICIES.len()];
             let mut p_params = 0;
+            let (mut s_fwd, mut s_step) = (Vec::new(), Vec::new());
+            // 0: candle with our kernels, 1: candle's own ops (--stock), 2: PyTorch;
+            // the order rotates every round.
+            let methods = 3;
             for round in 0..cfg.rounds.max(1) {
-                let candle_first = round % 2 == 0;
-                for turn in 0..2 {
-                    if (turn == 0) == candle_first {
+                for turn in 0..methods {
+                    let method = (turn + round) % methods;
+                    if method < 2 {
+                        let stock = method == 1;
+                        if stock && !cfg.stock {
+                            continue;
+                        }
                         progress(&format!(
-                            "{preset} {name}: candle, round {}/{}",
+                            "{preset} {name}: {}, round {}/{}",
+                            if stock { "candle-stock" } else { "candle" },
                             round + 1,
                             cfg.rounds
                         ));
-                        for _ in 0..cfg.forward_repeats {
-                            c_fwd.push(candle.forward_ms()?);
-                        }
-                        for _ in 0..steps {
-                            c_step.push(candle.train_step_s()?);
-                        }
+                        crate::model::kernels::set_enabled(!stock);
+                        let (fwd, step) = if stock {
+                            (&mut s_fwd, &mut s_step)
+                        } else {
+                            (&mut c_fwd, &mut c_step)
+                        };
+                        let run = |fwd: &mut Vec<f64>,
+                                   step: &mut Vec<f64>,
+                                   candle: &mut CandleModel|
+                         -> Result<(), ModelBenchError> {
+                            for _ in 0..cfg.forward_repeats {
+                                fwd.push(candle.forward_ms()?);
+                            }
+                            for _ in 0..steps {
+                                step.push(candle.train_step_s()?);
+                            }
+                            Ok(())
+                        };
+                        let r = run(fwd, step, &mut candle);
+                        crate::model::kernels::set_enabled(true);
+                        r?;
                     } else if let Some(py) = &python {
                         progress(&format!(
                             "{preset} {name}: pytorch, round {}/{}",
                             round + 1,
                             cfg.rounds
                         ));
-                        let r = pytorch_block(
-                            py,
-                            &script,
-                            &config_path,
-                            threads,
-                            cfg.forward_repeats,
-                            steps,
-                            cfg,
-                        )?;
-                        p_params = r.params;
-                        p_fwd.extend(r.forward_ms);
-                        p_step.extend(r.train_step_s);
+                        for (i, policy) in TORCH_WAIT_POLICIES.iter().enumerate() {
+                            let r = pytorch_block(
+                                py,
+                                *policy,
+                                &script,
+                                &config_path,
+                                threads,
+                                cfg.forward_repeats,
+                                steps,
+                                cfg,
+                            )?;
+                            p_params = r.params;
+                            p_fwd[i].extend(r.forward_ms);
+                            p_step[i].extend(r.train_step_s);
+                        }
                     }
                 }
             }
@@ -371,13 +426,48 @@ pub fn run(
                 train_samples_per_s: sps(&c_step),
                 params: candle.params,
             });
+            if cfg.stock {
+                rows.push(ModelBenchRow {
+                    preset: preset.clone(),
+                    decoder: name.into(),
+                    framework: Framework::CandleStock,
+                    forward_ms: median(&s_fwd),
+                    train_samples_per_s: sps(&s_step),
+                    params: candle.params,
+                });
+            }
             if python.is_some() {
+                let policy = |i: usize| TORCH_WAIT_POLICIES[i].unwrap_or("default");
+                let best_fwd = (0..p_fwd.len())
+                    .filter_map(|i| median(&p_fwd[i]).map(|m| (m, i)))
+                    .min_by(|a, b| a.0.total_cmp(&b.0));
+                let best_sps = (0..p_step.len())
+                    .filter_map(|i| sps(&p_step[i]).map(|m| (m, i)))
+                    .max_by(|a, b| a.0.total_cmp(&b.0));
+                let show = |v: Vec<Option<f64>>| {
+                    v.iter()
+                        .enumerate()
+                        .map(|(i, m)| {
+                            format!(
+                                "{} {}",
+                                policy(i),
+                                m.map_or("-".into(), |m| format!("{m:.1}"))
+                            )
+                        })
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                };
+                notes.push(format!(
+                    "{preset} {name}: pytorch by OMP wait policy: forward ms {}; train samples/s {}",
+                    show(p_fwd.iter().map(|v| median(v)).collect()),
+                    show(p_step.iter().map(|v| sps(v)).collect()),
+                ));
                 rows.push(ModelBenchRow {
                     preset: preset.clone(),
                     decoder: name.into(),
                     framework: Framework::Pytorch,
-                    forward_ms: median(&p_fwd),
-                    train_samples_per_s: sps(&p_step),
+                    forward_ms: best_fwd.map(|b| b.0),
+                    train_samples_per_s: best_sps.map(|b| b.0),
                     params: p_params,
                 });
                 if p_params != candle.params {

@@ -48,6 +48,10 @@ pub enum BenchCommand {
         /// Candle rows only.
         #[arg(long)]
         no_pytorch: bool,
+        /// Also time candle with its own ops only (our CPU kernels off): rows with
+        /// framework "candle-stock", the model as it ran before the kernels.
+        #[arg(long)]
+        stock: bool,
         /// Keep the model config JSONs given to the PyTorch script here (to run
         /// `benches/model_bench.py --config DIR/compact-tat-ct.json` by hand).
         #[arg(long)]
@@ -118,6 +122,7 @@ pub fn run(args: BenchArgs) -> anyhow::Result<ExitCode> {
             batch,
             paper_train,
             no_pytorch,
+            stock,
             config_dir,
             json,
         } => {
@@ -144,6 +149,7 @@ pub fn run(args: BenchArgs) -> anyhow::Result<ExitCode> {
                 batch,
                 paper_train,
                 pytorch: !no_pytorch,
+                stock,
                 ..ModelBenchConfig::default()
             };
             let dir = tempfile::tempdir().context("creating a temporary directory")?;
@@ -182,7 +188,7 @@ pub fn run(args: BenchArgs) -> anyhow::Result<ExitCode> {
                 // Ratios say how many times slower candle is: latency / latency,
                 // throughput / throughput inverted.
                 let (fr, tr) = match (row.framework, torch) {
-                    (Framework::Candle, Some(t)) => (
+                    (Framework::Candle | Framework::CandleStock, Some(t)) => (
                         row.forward_ms
                             .zip(t.forward_ms)
                             .map(|(c, p)| format!("{:.2}x", c / p)),
@@ -198,6 +204,7 @@ pub fn run(args: BenchArgs) -> anyhow::Result<ExitCode> {
                     row.decoder,
                     match row.framework {
                         Framework::Candle => "candle",
+                        Framework::CandleStock => "stock",
                         Framework::Pytorch => "pytorch",
                     },
                     fmt(row.forward_ms, 1),

@@ -145,7 +145,10 @@ impl Gpt {
                 .narrow(1, i * n, n)?
                 .transpose(1, 2)?
                 .reshape((b, c, ah, aw))?;
-            map + upsample_nearest(&grid, h / ah, w / aw)?
+            if (h, w) == (ah, aw) {
+                return map + grid;
+            }
+            super::kernels::add_upsampled(map, &grid)
         };
         Ok((back(0, image)?, back(1, lidar)?))
     }
@@ -160,11 +163,12 @@ fn pool_to(map: &Tensor, ah: usize, aw: usize) -> Result<Tensor> {
     if (h, w) == (ah, aw) {
         return Ok(map.clone());
     }
-    map.avg_pool2d((h / ah, w / aw))
+    super::kernels::block_mean(map, ah, aw)
 }
 
 /// Nearest-neighbour upsampling by integer factors, from broadcasts (whose backward
 /// candle has for any factors, unlike `upsample_nearest2d`'s).
+#[cfg(test)]
 pub(crate) fn upsample_nearest(xs: &Tensor, fh: usize, fw: usize) -> Result<Tensor> {
     if (fh, fw) == (1, 1) {
         return Ok(xs.clone());

@@ -56,7 +56,7 @@ mod error;
 pub mod flops;
 pub mod fusion;
 pub mod gru;
-mod kernels;
+pub mod kernels;
 mod layers;
 pub mod resnet;
 pub mod weights;

@@ -83,6 +83,20 @@ impl BatchNorm {
                 .broadcast_add(&shift.reshape((1, c, 1, 1))?)?;
             return if relu { ys.relu() } else { Ok(ys) };
         }
+        if !kernels::enabled() {
+            // candle's own batch norm, as before our kernels (it updates the shared
+            // running statistics itself).
+            let bn = candle_nn::BatchNorm::new(
+                self.weight.dim(0)?,
+                self.running_mean.as_tensor().clone(),
+                self.running_var.as_tensor().clone(),
+                self.weight.clone(),
+                self.bias.clone(),
+                NORM_EPS,
+            )?;
+            let ys = candle_core::ModuleT::forward_t(&bn, xs, true)?;
+            return if relu { ys.relu() } else { Ok(ys) };
+        }
         let (ys, stats) = kernels::batch_norm_train(xs, &self.weight, &self.bias, NORM_EPS, relu)?;
         let m = (xs.elem_count() / xs.dim(1)?) as f64;
         let dev = xs.device();
@@ -204,7 +218,7 @@ impl ResNet {
     /// conv1, bn1, ReLU, 3×3/2 max-pool: `[B, c_in, H, W]` → `[B, w, H/4, W/4]`.
     pub fn stem(&self, xs: &Tensor, train: bool) -> Result<Tensor> {
         let xs = self.bn1.forward(&self.conv1.forward(xs)?, train, true)?;
-        kernels::max_pool_3x3_s2_p1(&xs)
+        kernels::max_pool_3x3_s2_p1_nonneg(&xs)
     }
 
     /// Stage `i` (0-based: torchvision's `layer{i+1}`).
@@ -239,7 +253,7 @@ mod tests {
         let dev = Device::Cpu;
         for (h, w) in [(8, 8), (7, 9), (5, 6)] {
             let xs = Tensor::rand(0f32, 1f32, (2, 3, h, w), &dev).unwrap();
-            let ours = kernels::max_pool_3x3_s2_p1(&xs).unwrap();
+            let ours = kernels::max_pool_3x3_s2_p1_nonneg(&xs).unwrap();
             // Reference: pad with zeros (exact for ≥ 0 input), then candle's unpadded pool.
             let padded = xs
                 .pad_with_zeros(2, 1, 1)
@@ -259,7 +273,7 @@ mod tests {
         }
         // And it can be trained through.
         let x = Var::rand(0f32, 1f32, (1, 1, 6, 6), &dev).unwrap();
-        let y = kernels::max_pool_3x3_s2_p1(x.as_tensor()).unwrap();
+        let y = kernels::max_pool_3x3_s2_p1_nonneg(x.as_tensor()).unwrap();
         let g = y.sum_all().unwrap().backward().unwrap();
         let gx = g.get(x.as_tensor()).unwrap().sum_all().unwrap();
         assert!(gx.to_scalar::<f32>().unwrap() >= 9.0);

@@ -8,8 +8,8 @@
 //!
 //! Samples are spread over the pool's threads (each with its own column buffer and
 //! its own `dW` accumulator, summed at the end); a batch smaller than the pool runs
-//! its GEMMs multi-threaded instead. A 1×1 stride-1 convolution reads the input as
-//! its own column matrix.
+//! its GEMMs multi-threaded instead. Where a sample's matrices are thin (the deep
+//! stages) several samples' columns go side by side into one GEMM.
 
 use candle_core::{CpuStorage, CustomOp2, CustomOp3, Layout, Result, Shape, Tensor};
 use gemm::Parallelism;
@@ -74,38 +74,93 @@ impl Geom {
         self.c_out * self.n()
     }
 
-    /// The input is its own column matrix.
-    fn is_pointwise(&self) -> bool {
-        self.kh == 1 && self.kw == 1 && self.stride == 1 && self.pad == 0
-    }
-
-    /// Output columns `ox` whose input column `ox·s + kx − pad` is inside the image.
-    fn valid_cols(&self, kx: usize) -> (usize, usize) {
-        let (s, p) = (self.stride, self.pad);
-        // ox·s + kx ≥ p  ⇔  ox ≥ ⌈(p − kx) / s⌉
-        let lo = if kx >= p { 0 } else { (p - kx).div_ceil(s) };
-        // ox·s + kx − p ≤ w − 1  ⇔  ox ≤ (w − 1 + p − kx) / s
-        let hi = if self.w + p > kx {
-            ((self.w - 1 + p - kx) / s + 1).min(self.ow)
-        } else {
-            0
-        };
-        (lo.min(hi), hi)
+    /// Samples whose column matrices go side by side into one GEMM: as many as keep
+    /// the group's column matrix near 1 MiB. The deep stages' per-sample matrices
+    /// are thin (a 4×4 map: N = 16), and one GEMM over a group is much faster than
+    /// a GEMM each; the early stages' are wide enough alone. At most a thread's
+    /// share of the batch, so that every thread gets work.
+    fn group(&self) -> usize {
+        const COL_FLOATS: usize = 1 << 18;
+        let share = self.b.div_ceil(threads()).max(1);
+        (COL_FLOATS / (self.k() * self.n()).max(1)).clamp(1, share)
     }
 }
 
-/// `col [K, N]` of one sample `x [c_in, h, w]`.
-fn im2col(g: &Geom, x: &[f32], col: &mut [f32]) {
+/// A sample's input with each row's columns regrouped by their phase modulo the
+/// stride (`[c_in, h, stride, wp]`, `wp = ⌈w / stride⌉`): a strided convolution's
+/// column gathers become contiguous copies (the stem's 7×7/2 im2col took a tenth
+/// of a training step as strided element copies).
+struct Phased<'a> {
+    data: &'a [f32],
+    /// Row length of the regrouped rows: `stride · wp`.
+    row: usize,
+    wp: usize,
+}
+
+impl Geom {
+    fn wp(&self) -> usize {
+        self.w.div_ceil(self.stride)
+    }
+
+    /// Columns `j` of phase `ph` that exist: `j·s + ph < w`.
+    fn phase_len(&self, ph: usize) -> usize {
+        if ph < self.w {
+            (self.w - ph).div_ceil(self.stride)
+        } else {
+            0
+        }
+    }
+
+    /// For kernel column `kx`: the phase it reads, the offset `d` (input phase column
+    /// = ox + d) and the output columns `lo..hi` that fall inside the image.
+    fn col_map(&self, kx: usize) -> (usize, isize, usize, usize) {
+        let q = kx as isize - self.pad as isize;
+        let s = self.stride as isize;
+        let (ph, d) = (q.rem_euclid(s) as usize, q.div_euclid(s));
+        let len = self.phase_len(ph) as isize;
+        let lo = (-d).max(0) as usize;
+        let hi = (len - d).clamp(0, self.ow as isize) as usize;
+        (ph, d, lo.min(hi), hi)
+    }
+}
+
+/// `x [c_in, h, w]` regrouped by column phase into `buf` (stride 1: `x` itself).
+fn phased<'a>(g: &Geom, x: &'a [f32], buf: &'a mut Vec<f32>) -> Phased<'a> {
+    let s = g.stride;
+    if s == 1 {
+        return Phased {
+            data: x,
+            row: g.w,
+            wp: g.w,
+        };
+    }
+    let wp = g.wp();
+    let row = s * wp;
+    buf.resize(g.c_in * g.h * row, 0.0);
+    for (src, dst) in x.chunks_exact(g.w).zip(buf.chunks_exact_mut(row)) {
+        for ph in 0..s.min(g.w) {
+            for (o, v) in dst[ph * wp..].iter_mut().zip(src[ph..].iter().step_by(s)) {
+                *o = *v;
+            }
+        }
+    }
+    Phased { data: buf, row, wp }
+}
+
+/// Columns `off..off + N` of `col [K, ld]`: the column matrix of one sample
+/// `x [c_in, h, w]`.
+fn im2col(g: &Geom, x: &[f32], scratch: &mut Vec<f32>, col: &mut [f32], ld: usize, off: usize) {
     let n = g.n();
     let (s, p) = (g.stride, g.pad);
-    let mut row = 0;
+    let xp = phased(g, x, scratch);
+    let mut r = 0;
     for ci in 0..g.c_in {
-        let plane = &x[ci * g.h * g.w..(ci + 1) * g.h * g.w];
+        let plane = &xp.data[ci * g.h * xp.row..(ci + 1) * g.h * xp.row];
         for ky in 0..g.kh {
             for kx in 0..g.kw {
-                let dst = &mut col[row * n..(row + 1) * n];
-                row += 1;
-                let (lo, hi) = g.valid_cols(kx);
+                let dst = &mut col[r * ld + off..r * ld + off + n];
+                r += 1;
+                let (ph, d, lo, hi) = g.col_map(kx);
                 for oy in 0..g.oh {
                     let out = &mut dst[oy * g.ow..(oy + 1) * g.ow];
                     let iy = (oy * s + ky) as isize - p as isize;
@@ -113,55 +168,65 @@ fn im2col(g: &Geom, x: &[f32], col: &mut [f32]) {
                         out.fill(0.0);
                         continue;
                     }
-                    let src = &plane[iy as usize * g.w..(iy as usize + 1) * g.w];
+                    let start = iy as usize * xp.row + ph * xp.wp;
+                    let src = &plane[start..start + xp.wp];
                     out[..lo].fill(0.0);
                     out[hi..].fill(0.0);
-                    let ix0 = lo * s + kx - p;
-                    if s == 1 {
-                        out[lo..hi].copy_from_slice(&src[ix0..ix0 + hi - lo]);
-                    } else {
-                        for (o, v) in out[lo..hi].iter_mut().zip(src[ix0..].iter().step_by(s)) {
-                            *o = *v;
-                        }
-                    }
+                    let j0 = (lo as isize + d) as usize;
+                    out[lo..hi].copy_from_slice(&src[j0..j0 + hi - lo]);
                 }
             }
         }
     }
 }
 
-/// `dx [c_in, h, w] += col2im(dcol [K, N])`.
-fn col2im(g: &Geom, dcol: &[f32], dx: &mut [f32]) {
+/// `dx [c_in, h, w] += col2im(dcol)`, from columns `off..off + N` of `dcol [K, ld]`.
+fn col2im(g: &Geom, dcol: &[f32], ld: usize, off: usize, scratch: &mut Vec<f32>, dx: &mut [f32]) {
     let n = g.n();
     let (s, p) = (g.stride, g.pad);
-    let mut row = 0;
-    for ci in 0..g.c_in {
-        let plane = &mut dx[ci * g.h * g.w..(ci + 1) * g.h * g.w];
-        for ky in 0..g.kh {
-            for kx in 0..g.kw {
-                let src = &dcol[row * n..(row + 1) * n];
-                row += 1;
-                let (lo, hi) = g.valid_cols(kx);
-                if lo >= hi {
-                    continue;
-                }
-                for oy in 0..g.oh {
-                    let iy = (oy * s + ky) as isize - p as isize;
-                    if iy < 0 || iy >= g.h as isize {
+    let (row, wp) = if s == 1 {
+        (g.w, g.w)
+    } else {
+        (s * g.wp(), g.wp())
+    };
+    if s > 1 {
+        scratch.clear();
+        scratch.resize(g.c_in * g.h * row, 0.0);
+    }
+    {
+        let buf: &mut [f32] = if s == 1 { dx } else { scratch };
+        let mut r = 0;
+        for ci in 0..g.c_in {
+            let plane = &mut buf[ci * g.h * row..(ci + 1) * g.h * row];
+            for ky in 0..g.kh {
+                for kx in 0..g.kw {
+                    let src = &dcol[r * ld + off..r * ld + off + n];
+                    r += 1;
+                    let (ph, d, lo, hi) = g.col_map(kx);
+                    if lo >= hi {
                         continue;
                     }
-                    let dst = &mut plane[iy as usize * g.w..(iy as usize + 1) * g.w];
-                    let inp = &src[oy * g.ow + lo..oy * g.ow + hi];
-                    let ix0 = lo * s + kx - p;
-                    if s == 1 {
-                        for (d, v) in dst[ix0..ix0 + hi - lo].iter_mut().zip(inp) {
-                            *d += *v;
+                    for oy in 0..g.oh {
+                        let iy = (oy * s + ky) as isize - p as isize;
+                        if iy < 0 || iy >= g.h as isize {
+                            continue;
                         }
-                    } else {
-                        for (d, v) in dst[ix0..].iter_mut().step_by(s).zip(inp) {
-                            *d += *v;
+                        let start = iy as usize * row + ph * wp;
+                        let j0 = (lo as isize + d) as usize;
+                        let dst = &mut plane[start + j0..start + j0 + hi - lo];
+                        for (dv, v) in dst.iter_mut().zip(&src[oy * g.ow + lo..oy * g.ow + hi]) {
+                            *dv += *v;
                         }
                     }
+                }
+            }
+        }
+    }
+    if s > 1 {
+        for (src, dst) in scratch.chunks_exact(row).zip(dx.chunks_exact_mut(g.w)) {
+            for ph in 0..s.min(g.w) {
+                for (o, v) in dst[ph..].iter_mut().step_by(s).zip(&src[ph * wp..]) {
+                    *o += *v;
                 }
             }
         }
@@ -252,18 +317,34 @@ impl CustomOp2 for Conv2d {
         let (k, n) = (g.k(), g.n());
         let mut y = vec![0f32; g.b * g.y_len()];
         let par = gemm_par(g.b);
-        y.par_chunks_mut(g.y_len().max(1))
-            .zip(x.par_chunks(g.x_len().max(1)))
-            .for_each_init(Vec::new, |col: &mut Vec<f32>, (y, x)| {
-                let cols: &[f32] = if g.is_pointwise() {
-                    x
-                } else {
-                    col.resize(k * n, 0.0);
-                    im2col(&g, x, col);
-                    col
-                };
-                matmul(g.c_out, n, k, y, false, w, (k, 1), cols, (n, 1), par);
-            });
+        let group = g.group();
+        y.par_chunks_mut((group * g.y_len()).max(1))
+            .zip(x.par_chunks((group * g.x_len()).max(1)))
+            .for_each_init(
+                || (Vec::new(), Vec::new(), Vec::new()),
+                |(col, tmp, scratch): &mut (Vec<f32>, Vec<f32>, Vec<f32>), (y, x)| {
+                    let gs = x.len() / g.x_len().max(1);
+                    let ld = gs * n;
+                    col.resize(k * ld, 0.0);
+                    for s in 0..gs {
+                        let xs = &x[s * g.x_len()..(s + 1) * g.x_len()];
+                        im2col(&g, xs, scratch, col, ld, s * n);
+                    }
+                    if gs == 1 {
+                        matmul(g.c_out, n, k, y, false, w, (k, 1), col, (n, 1), par);
+                        return;
+                    }
+                    // Y [c_out, gs·N] = W · col, then each sample's columns to its place.
+                    tmp.resize(g.c_out * ld, 0.0);
+                    matmul(g.c_out, ld, k, tmp, false, w, (k, 1), col, (ld, 1), par);
+                    for s in 0..gs {
+                        for co in 0..g.c_out {
+                            y[s * g.y_len() + co * n..s * g.y_len() + (co + 1) * n]
+                                .copy_from_slice(&tmp[co * ld + s * n..co * ld + (s + 1) * n]);
+                        }
+                    }
+                },
+            );
         Ok((CpuStorage::F32(y), Shape::from((g.b, g.c_out, g.oh, g.ow))))
     }
 
@@ -340,37 +421,74 @@ impl CustomOp3 for Conv2dBackward {
         };
         dx_parts.resize_with(g.b.div_ceil(per), || &mut []);
         let par = gemm_par(g.b);
+        let group = g.group();
         let partials: Vec<Vec<f32>> = dx_parts
             .into_par_iter()
             .enumerate()
             .map(|(c, dx_part)| {
                 let mut dw = vec![0f32; g.c_out * k];
-                let mut col = Vec::new();
-                let mut dcol = Vec::new();
-                for b in c * per..((c + 1) * per).min(g.b) {
-                    let xb = &x[b * g.x_len()..(b + 1) * g.x_len()];
-                    let gb = &dy[b * g.y_len()..(b + 1) * g.y_len()];
-                    let cols: &[f32] = if g.is_pointwise() {
-                        xb
+                let (mut col, mut dcol, mut dyg) = (Vec::new(), Vec::new(), Vec::new());
+                let mut scratch = Vec::new();
+                let end = ((c + 1) * per).min(g.b);
+                let mut b0 = c * per;
+                while b0 < end {
+                    let gs = group.min(end - b0);
+                    let ld = gs * n;
+                    col.resize(k * ld, 0.0);
+                    for s in 0..gs {
+                        let b = b0 + s;
+                        let xs = &x[b * g.x_len()..(b + 1) * g.x_len()];
+                        im2col(&g, xs, &mut scratch, &mut col, ld, s * n);
+                    }
+                    // dy of the group as one [c_out, gs·N] matrix.
+                    let dy_g: &[f32] = if gs == 1 {
+                        &dy[b0 * g.y_len()..(b0 + 1) * g.y_len()]
                     } else {
-                        col.resize(k * n, 0.0);
-                        im2col(&g, xb, &mut col);
-                        &col
+                        dyg.resize(g.c_out * ld, 0.0);
+                        for s in 0..gs {
+                            let src = &dy[(b0 + s) * g.y_len()..(b0 + s + 1) * g.y_len()];
+                            for co in 0..g.c_out {
+                                dyg[co * ld + s * n..co * ld + (s + 1) * n]
+                                    .copy_from_slice(&src[co * n..(co + 1) * n]);
+                            }
+                        }
+                        &dyg
                     };
-                    // dW [c_out, K] += dy [c_out, N] · colᵀ [N, K]
-                    matmul(g.c_out, k, n, &mut dw, true, gb, (n, 1), cols, (1, n), par);
+                    // dW [c_out, K] += dy [c_out, gs·N] · colᵀ [gs·N, K]
+                    matmul(
+                        g.c_out,
+                        k,
+                        ld,
+                        &mut dw,
+                        true,
+                        dy_g,
+                        (ld, 1),
+                        &col,
+                        (1, ld),
+                        par,
+                    );
                     if self.want_dx {
-                        let local = b - c * per;
-                        let dxb = &mut dx_part[local * g.x_len()..(local + 1) * g.x_len()];
-                        // dcol [K, N] = Wᵀ [K, c_out] · dy [c_out, N]
-                        if g.is_pointwise() {
-                            matmul(k, n, g.c_out, dxb, false, w, (1, k), gb, (n, 1), par);
-                        } else {
-                            dcol.resize(k * n, 0.0);
-                            matmul(k, n, g.c_out, &mut dcol, false, w, (1, k), gb, (n, 1), par);
-                            col2im(&g, &dcol, dxb);
+                        // dcol [K, gs·N] = Wᵀ [K, c_out] · dy [c_out, gs·N]
+                        dcol.resize(k * ld, 0.0);
+                        matmul(
+                            k,
+                            ld,
+                            g.c_out,
+                            &mut dcol,
+                            false,
+                            w,
+                            (1, k),
+                            dy_g,
+                            (ld, 1),
+                            par,
+                        );
+                        for s in 0..gs {
+                            let local = b0 + s - c * per;
+                            let dxb = &mut dx_part[local * g.x_len()..(local + 1) * g.x_len()];
+                            col2im(&g, &dcol, ld, s * n, &mut scratch, dxb);
                         }
                     }
+                    b0 += gs;
                 }
                 dw
             })
@@ -390,7 +508,7 @@ impl CustomOp3 for Conv2dBackward {
 
 /// `x [B, c_in, H, W]` convolved with `kernel [c_out, c_in, kh, kw]` (no bias, no
 /// groups, dilation 1), as `Tensor::conv2d(kernel, padding, stride, 1, 1)`.
-pub(crate) fn conv2d(x: &Tensor, kernel: &Tensor, padding: usize, stride: usize) -> Result<Tensor> {
+pub fn conv2d(x: &Tensor, kernel: &Tensor, padding: usize, stride: usize) -> Result<Tensor> {
     if !ours(x) || !ours(kernel) {
         return x.conv2d(kernel, padding, stride, 1, 1);
     }

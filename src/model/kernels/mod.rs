@@ -13,22 +13,38 @@
 //!
 //! Every op here takes `f32` tensors on the CPU, NCHW, and is tested against
 //! candle's own ops (values and gradients) in this module's tests; the callers
-//! ([`conv2d`], [`batch_norm_train`], …) fall back to candle's ops for any other
-//! dtype or device.
+//! ([`conv2d`], [`add_relu`], …) fall back to candle's ops for any other dtype or
+//! device, or when [`set_enabled`]`(false)`.
 
 mod conv;
+mod grid;
 mod norm;
 mod pool;
 
-pub(crate) use conv::conv2d;
-pub(crate) use norm::{add_relu, batch_norm_train};
-pub(crate) use pool::max_pool_3x3_s2_p1;
+pub use conv::conv2d;
+pub use grid::{add_upsampled, block_mean};
+pub use norm::{add_relu, batch_norm_train, BatchStats};
+pub use pool::max_pool_3x3_s2_p1_nonneg;
+
+use std::sync::atomic::{AtomicBool, Ordering};
 
 use candle_core::{CpuStorage, DType, Device, Layout, Result, Tensor};
 
-/// Whether our kernels apply: `f32` on the CPU.
+static ENABLED: AtomicBool = AtomicBool::new(true);
+
+/// Turns our kernels off (candle's own ops everywhere, the graph as before them) or
+/// on again, for the whole process: `tat-sumo bench model` measures both.
+pub fn set_enabled(on: bool) {
+    ENABLED.store(on, Ordering::Relaxed);
+}
+
+pub fn enabled() -> bool {
+    ENABLED.load(Ordering::Relaxed)
+}
+
+/// Whether our kernels apply: enabled, `f32` on the CPU.
 fn ours(t: &Tensor) -> bool {
-    t.dtype() == DType::F32 && matches!(t.device(), Device::Cpu)
+    enabled() && t.dtype() == DType::F32 && matches!(t.device(), Device::Cpu)
 }
 
 /// The `f32` data of a contiguous storage, from its layout's offset.

@@ -16,10 +16,10 @@ use super::{ours, slice};
 /// Per-channel batch statistics of one forward pass: mean, 1/√(var + eps), and the
 /// biased variance (for the running statistics).
 #[derive(Clone, Debug, Default)]
-pub(crate) struct BatchStats {
-    pub(crate) mean: Vec<f32>,
-    pub(crate) inv_std: Vec<f32>,
-    pub(crate) var: Vec<f32>,
+pub struct BatchStats {
+    pub mean: Vec<f32>,
+    pub inv_std: Vec<f32>,
+    pub var: Vec<f32>,
 }
 
 /// `(x, weight, bias) → y = γ·(x − μ)/σ + β`, ReLU'd if `relu`. Keeps the statistics
@@ -220,15 +220,15 @@ impl CustomOp3 for BatchNormBackward {
 /// Training-mode batch norm of `x [B, C, …]` with batch statistics (biased variance,
 /// as PyTorch normalises), then ReLU if `relu`; returns the output and the batch
 /// statistics (for the running averages).
-pub(crate) fn batch_norm_train(
+pub fn batch_norm_train(
     x: &Tensor,
     weight: &Tensor,
     bias: &Tensor,
     eps: f64,
     relu: bool,
 ) -> Result<(Tensor, BatchStats)> {
-    if !ours(x) || !ours(weight) || !ours(bias) {
-        candle_core::bail!("batch_norm_train takes f32 tensors on the CPU")
+    if !(ours(x) && ours(weight) && ours(bias)) {
+        candle_core::bail!("batch_norm_train takes f32 tensors on the CPU, kernels enabled")
     }
     let stats = Arc::new(Mutex::new(BatchStats::default()));
     let y = x.contiguous()?.apply_op3(
@@ -322,7 +322,7 @@ impl CustomOp2 for ReluMask {
 }
 
 /// `relu(a + b)` for two maps of the same shape.
-pub(crate) fn add_relu(a: &Tensor, b: &Tensor) -> Result<Tensor> {
+pub fn add_relu(a: &Tensor, b: &Tensor) -> Result<Tensor> {
     if !ours(a) || !ours(b) {
         return (a + b)?.relu();
     }

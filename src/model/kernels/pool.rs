@@ -104,12 +104,44 @@ impl CustomOp2 for MaxPoolBackward {
     }
 }
 
-/// 3×3 max-pool, stride 2, padding 1 (−∞) of `[B, C, H, W]`.
-pub(crate) fn max_pool_3x3_s2_p1(x: &Tensor) -> Result<Tensor> {
+/// 3×3 max-pool, stride 2, padding 1 of `[B, C, H, W]` input that is ≥ 0 (the stem
+/// pools after a ReLU): our op pads with −∞ as PyTorch; the fallback (candle's ops)
+/// pads with zeros, the same for such input.
+pub fn max_pool_3x3_s2_p1_nonneg(x: &Tensor) -> Result<Tensor> {
     if !ours(x) {
-        candle_core::bail!("max_pool_3x3_s2_p1 takes f32 tensors on the CPU")
+        return composite(x);
     }
     x.contiguous()?.apply_op1(MaxPool)
+}
+
+/// The composite of candle ops this op replaced: pad with zeros, then take the
+/// maximum of the three row offsets and then of the three column offsets (a 3×3
+/// max is separable). candle's `max_pool2d` has no padding and its backward needs
+/// kernel = stride.
+fn composite(xs: &Tensor) -> Result<Tensor> {
+    let along = |xs: &Tensor, dim: usize| -> Result<Tensor> {
+        let n = xs.dim(dim)?;
+        let out = out_size(n);
+        let padded = xs.pad_with_zeros(dim, 1, 2 * out + 1 - n)?;
+        let mut dims = padded.dims().to_vec();
+        dims[dim] = out;
+        let mut pairs = dims.clone();
+        pairs.insert(dim + 1, 2);
+        let mut best: Option<Tensor> = None;
+        for offset in 0..3 {
+            let every_second = padded
+                .narrow(dim, offset, 2 * out)?
+                .reshape(pairs.clone())?
+                .narrow(dim + 1, 0, 1)?
+                .squeeze(dim + 1)?;
+            best = Some(match best {
+                Some(b) => b.maximum(&every_second)?,
+                None => every_second,
+            });
+        }
+        best.ok_or_else(|| candle_core::Error::Msg("empty max-pool window".into()))
+    };
+    along(&along(xs, 2)?, 3)
 }
 
 #[cfg(test)]
@@ -119,41 +151,12 @@ mod tests {
     use super::super::test_util::rel_diff;
     use super::*;
 
-    /// The composite this op replaced (pad with zeros, then the maximum of the three
-    /// row offsets and of the three column offsets): exact for input ≥ 0.
-    fn composite(xs: &Tensor) -> Tensor {
-        let along = |xs: &Tensor, dim: usize| {
-            let n = xs.dim(dim).unwrap();
-            let out = out_size(n);
-            let padded = xs.pad_with_zeros(dim, 1, 2 * out + 1 - n).unwrap();
-            let mut dims = padded.dims().to_vec();
-            dims[dim] = out;
-            let mut pairs = dims.clone();
-            pairs.insert(dim + 1, 2);
-            (0..3)
-                .map(|offset| {
-                    padded
-                        .narrow(dim, offset, 2 * out)
-                        .unwrap()
-                        .reshape(pairs.clone())
-                        .unwrap()
-                        .narrow(dim + 1, 0, 1)
-                        .unwrap()
-                        .squeeze(dim + 1)
-                        .unwrap()
-                })
-                .reduce(|a, b| a.maximum(&b).unwrap())
-                .unwrap()
-        };
-        along(&along(xs, 2), 3)
-    }
-
     #[test]
     fn matches_a_direct_loop_and_the_composite_gradient() {
         let dev = Device::Cpu;
         for (h, w) in [(8, 8), (7, 9), (5, 6), (1, 3)] {
             let x = Var::rand(-1f32, 1f32, (2, 3, h, w), &dev).unwrap();
-            let ours = max_pool_3x3_s2_p1(x.as_tensor()).unwrap();
+            let ours = max_pool_3x3_s2_p1_nonneg(x.as_tensor()).unwrap();
             assert_eq!(ours.dims(), [2, 3, out_size(h), out_size(w)]);
             let planes = x.as_tensor().flatten_to(1).unwrap();
             let mut direct = Vec::new();
@@ -177,8 +180,8 @@ mod tests {
             // Positive input (no ties in random data): the composite is exact, and
             // its gradient is candle's own.
             let pos = Var::rand(0.1f32, 1f32, (2, 3, h, w), &dev).unwrap();
-            let ours = max_pool_3x3_s2_p1(pos.as_tensor()).unwrap();
-            let theirs = composite(pos.as_tensor());
+            let ours = max_pool_3x3_s2_p1_nonneg(pos.as_tensor()).unwrap();
+            let theirs = composite(pos.as_tensor()).unwrap();
             assert_eq!(rel_diff(&ours, &theirs), 0.0, "{h}×{w}: composite");
             let wts = Tensor::rand(-1f32, 1f32, ours.shape(), &dev).unwrap();
             let go = (ours * &wts)
