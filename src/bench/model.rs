@@ -16,10 +16,11 @@
 //! without it they are skipped with a note.
 
 use crate::model::config::DecoderKind;
+use crate::model::kernels::AdamW;
 use crate::model::{DrivingModel, Mode, ModelConfig, ModelInputs};
 use crate::provision::{project_root, venv_python};
 use candle_core::{Device, Tensor};
-use candle_nn::{AdamW, Optimizer, ParamsAdamW};
+use candle_nn::{Optimizer, ParamsAdamW};
 use serde::Serialize;
 use std::path::{Path, PathBuf};
 use std::process::Command;

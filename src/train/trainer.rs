@@ -11,10 +11,11 @@
 
 use super::samples::{Sample, SampleConfig, SampleSet, Split, WAYPOINTS};
 use crate::model::config::DecoderKind;
+use crate::model::kernels::AdamW;
 use crate::model::weights::{load_weights, save};
 use crate::model::{DrivingModel, Mode, ModelConfig, ModelError, ModelInputs, Prediction};
 use candle_core::{DType, Device, Tensor};
-use candle_nn::{AdamW, Optimizer, ParamsAdamW};
+use candle_nn::{Optimizer, ParamsAdamW};
 use rand::seq::SliceRandom;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;

@@ -1,7 +1,8 @@
 //! Our own CPU kernels for the ResNet trunks, as candle custom ops with their
 //! backward passes: convolution (im2col + GEMM, both gradients), training-mode batch
-//! norm (optionally fused with the ReLU after it), the residual add + ReLU, and the
-//! stem's 3×3/2 max-pool.
+//! norm (optionally fused with the ReLU after it), the residual add + ReLU, the
+//! stem's 3×3/2 max-pool, the fusion's block mean and upsampled add, and a fused
+//! AdamW step.
 //!
 //! Why: a compact TAT-CT training step (batch 16, 128×128, 2 cores) spent most of its
 //! time in candle 0.11.1's convolutions: its `conv_transpose2d` (the input gradient
@@ -16,11 +17,13 @@
 //! ([`conv2d`], [`add_relu`], …) fall back to candle's ops for any other dtype or
 //! device, or when [`set_enabled`]`(false)`.
 
+mod adamw;
 mod conv;
 mod grid;
 mod norm;
 mod pool;
 
+pub use adamw::AdamW;
 pub use conv::conv2d;
 pub use grid::{add_upsampled, block_mean};
 pub use norm::{add_relu, batch_norm_train, BatchStats};

@@ -22,6 +22,45 @@ pub struct BatchStats {
     pub var: Vec<f32>,
 }
 
+/// Σ f(v) over a slice, in 8 f32 lanes (so that it vectorises), as f64.
+fn lane_sum(v: &[f32], f: impl Fn(f32) -> f32) -> f64 {
+    let mut acc = [0f32; 8];
+    let chunks = v.chunks_exact(8);
+    let rest = chunks.remainder();
+    for ch in chunks {
+        for (a, &x) in acc.iter_mut().zip(ch) {
+            *a += f(x);
+        }
+    }
+    let tail: f32 = rest.iter().map(|&x| f(x)).sum();
+    acc.iter().map(|&a| a as f64).sum::<f64>() + tail as f64
+}
+
+/// (Σ g, Σ g·x) over a plane, `g = dy` masked where the ReLU'd output is 0.
+fn masked_sums(x: &[f32], y: &[f32], dy: &[f32], relu: bool) -> (f64, f64) {
+    let (mut sg, mut sgx) = ([0f32; 8], [0f32; 8]);
+    let n = x.len() / 8 * 8;
+    for ((xc, yc), gc) in x[..n]
+        .chunks_exact(8)
+        .zip(y[..n].chunks_exact(8))
+        .zip(dy[..n].chunks_exact(8))
+    {
+        for l in 0..8 {
+            let g = if relu && yc[l] <= 0.0 { 0.0 } else { gc[l] };
+            sg[l] += g;
+            sgx[l] += g * xc[l];
+        }
+    }
+    let (mut tg, mut tgx) = (0f64, 0f64);
+    for i in n..x.len() {
+        let g = if relu && y[i] <= 0.0 { 0.0 } else { dy[i] };
+        tg += g as f64;
+        tgx += (g * x[i]) as f64;
+    }
+    let sum = |a: [f32; 8]| a.iter().map(|&v| v as f64).sum::<f64>();
+    (sum(sg) + tg, sum(sgx) + tgx)
+}
+
 /// `(x, weight, bias) → y = γ·(x − μ)/σ + β`, ReLU'd if `relu`. Keeps the statistics
 /// for its backward pass and for the caller's running statistics.
 struct BatchNormTrain {
@@ -60,17 +99,17 @@ impl CustomOp3 for BatchNormTrain {
             candle_core::bail!("batch norm: {c} channels, {} weights", gamma.len())
         }
         let m = (b * hw) as f64;
-        // Two passes in f64 per channel: the mean, then the centred squares.
+        // Two passes per channel: the mean, then the centred squares (lane sums in
+        // f32 within a plane, f64 across planes).
         let (mean, var): (Vec<f32>, Vec<f32>) = (0..c)
             .into_par_iter()
             .map(|ch| {
                 let planes = || (0..b).map(|n| &x[(n * c + ch) * hw..(n * c + ch + 1) * hw]);
-                let sum: f64 = planes()
-                    .map(|p| p.iter().map(|&v| v as f64).sum::<f64>())
-                    .sum();
+                let sum: f64 = planes().map(|p| lane_sum(p, |v| v)).sum();
                 let mu = sum / m;
+                let muf = mu as f32;
                 let sq: f64 = planes()
-                    .map(|p| p.iter().map(|&v| (v as f64 - mu).powi(2)).sum::<f64>())
+                    .map(|p| lane_sum(p, |v| (v - muf) * (v - muf)))
                     .sum();
                 (mu as f32, (sq / m) as f32)
             })
@@ -162,32 +201,21 @@ impl CustomOp3 for BatchNormBackward {
             candle_core::bail!("batch norm backward: sizes do not match the forward pass")
         }
         let relu = self.relu;
-        // The gradient reaching the normalised value: through the ReLU's mask.
-        let g = |i: usize| -> f32 {
-            if relu && y[i] <= 0.0 {
-                0.0
-            } else {
-                dy[i]
-            }
-        };
-        // Σ g and Σ g·x̂ per channel.
+        let plane = |n: usize, ch: usize| (n * c + ch) * hw..(n * c + ch + 1) * hw;
+        // Σ g and Σ g·x̂ per channel, g the gradient through the ReLU's mask.
         let (sum_g, sum_gx): (Vec<f64>, Vec<f64>) = (0..c)
             .into_par_iter()
             .map(|ch| {
-                let (mu, is) = (st.mean[ch], st.inv_std[ch]);
                 let (mut sg, mut sgx) = (0f64, 0f64);
                 for n in 0..b {
-                    let base = (n * c + ch) * hw;
-                    let (mut a, mut bb) = (0f32, 0f32);
-                    for i in base..base + hw {
-                        let gi = g(i);
-                        a += gi;
-                        bb += gi * (x[i] - mu) * is;
-                    }
-                    sg += a as f64;
-                    sgx += bb as f64;
+                    let r = plane(n, ch);
+                    let (g, gx) = masked_sums(&x[r.clone()], &y[r.clone()], &dy[r], relu);
+                    sg += g;
+                    sgx += gx;
                 }
-                (sg, sgx)
+                // Σ g·(x − μ)/σ = (Σ g·x − μ Σ g)/σ
+                let (mu, is) = (st.mean[ch] as f64, st.inv_std[ch] as f64);
+                (sg, (sgx - mu * sg) * is)
             })
             .unzip();
         let m = (b * hw) as f64;
@@ -201,11 +229,12 @@ impl CustomOp3 for BatchNormBackward {
                 let k = self.gamma[ch] * is;
                 let mg = (sum_g[ch] / m) as f32;
                 let mgx = (sum_gx[ch] / m) as f32;
-                let base = p * hw;
-                for (j, o) in dx.iter_mut().enumerate() {
-                    let i = base + j;
-                    let xhat = (x[i] - mu) * is;
-                    *o = k * (g(i) - mg - xhat * mgx);
+                let r = p * hw..(p + 1) * hw;
+                // dx = k·(g − mean(g) − x̂·mean(g·x̂)), x̂ = (x − μ)·σ⁻¹
+                let (xs, ys, gs) = (&x[r.clone()], &y[r.clone()], &dy[r]);
+                for (((o, &xv), &yv), &gv) in dx.iter_mut().zip(xs).zip(ys).zip(gs) {
+                    let g = if relu && yv <= 0.0 { 0.0 } else { gv };
+                    *o = k * (g - mg - (xv - mu) * is * mgx);
                 }
             });
         for ch in 0..c {

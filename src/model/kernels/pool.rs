@@ -5,6 +5,8 @@
 //! candle's `max_pool2d` has no padding and its backward needs kernel = stride; the
 //! composite of pads, narrows and maxima it replaces cost a dozen passes.
 
+use std::sync::{Arc, Mutex};
+
 use candle_core::{CpuStorage, CustomOp1, CustomOp2, Layout, Result, Shape, Tensor};
 use rayon::prelude::*;
 
@@ -14,28 +16,76 @@ fn out_size(n: usize) -> usize {
     (n.max(1) - 1) / 2 + 1
 }
 
-/// Index (in the plane) of the first maximum of the window of output (oy, ox).
-fn argmax(plane: &[f32], h: usize, w: usize, oy: usize, ox: usize) -> usize {
-    let (y0, x0) = ((2 * oy).saturating_sub(1), (2 * ox).saturating_sub(1));
-    let (y1, x1) = ((2 * oy + 2).min(h), (2 * ox + 2).min(w));
-    let mut best = y0 * w + x0;
-    for y in y0..y1 {
-        for x in x0..x1 {
-            // `>`: the first maximum wins; NaN never replaces.
-            if plane[y * w + x] > plane[best] {
-                best = y * w + x;
-            }
-        }
-    }
-    best
-}
-
 fn plane_dims(l: &Layout) -> Result<(usize, usize, usize)> {
     let (b, c, h, w) = l.shape().dims4()?;
     Ok((b * c, h, w))
 }
 
-struct MaxPool;
+/// Pools one plane: `y` gets each window's maximum, `arg` its first position
+/// (row-major) in the plane. The plane's rows are copied with a −∞ border and split
+/// into even and odd columns first, so that each of a window's nine candidates is a
+/// contiguous row slice across the outputs and the compare-select loops vectorise
+/// (a window at a time, with its bounds checks, was 3× slower).
+fn pool_plane(x: &[f32], h: usize, w: usize, pad: &mut Vec<f32>, y: &mut [f32], arg: &mut [u32]) {
+    let (oh, ow) = (out_size(h), out_size(w));
+    // Padded rows 0..2·oh + 1 (row r holds input row r − 1), columns split:
+    // even[j] = padded column 2j (j ≤ ow), odd[j] = padded column 2j + 1 (j < ow).
+    let ph = 2 * oh + 1;
+    let (ne, no) = (ow + 1, ow);
+    let row_len = ne + no;
+    pad.clear();
+    pad.resize(ph * row_len, f32::NEG_INFINITY);
+    for r in 0..h {
+        let src = &x[r * w..(r + 1) * w];
+        let dst = &mut pad[(r + 1) * row_len..(r + 2) * row_len];
+        // Input column c is padded column c + 1: odd columns of the input go to
+        // even padded slots.
+        for (j, &v) in src.iter().enumerate() {
+            let pc = j + 1;
+            if pc % 2 == 0 {
+                dst[pc / 2] = v;
+            } else {
+                dst[ne + pc / 2] = v;
+            }
+        }
+    }
+    let mut code = vec![0u8; ow];
+    for oy in 0..oh {
+        let yrow = &mut y[oy * ow..(oy + 1) * ow];
+        yrow.fill(f32::NEG_INFINITY);
+        code.fill(u8::MAX);
+        for dy in 0..3 {
+            let r = &pad[(2 * oy + dy) * row_len..(2 * oy + dy + 1) * row_len];
+            let cands: [&[f32]; 3] = [&r[..ow], &r[ne..ne + ow], &r[1..ow + 1]];
+            for (dx, c) in cands.iter().enumerate() {
+                let k = (dy * 3 + dx) as u8;
+                for ((b, at), &v) in yrow.iter_mut().zip(code.iter_mut()).zip(c.iter()) {
+                    // `>`: the first maximum wins; the first candidate always sets.
+                    let take = v > *b || *at == u8::MAX;
+                    *b = if take { v } else { *b };
+                    *at = if take { k } else { *at };
+                }
+            }
+        }
+        for (ox, (&k, a)) in code
+            .iter()
+            .zip(arg[oy * ow..(oy + 1) * ow].iter_mut())
+            .enumerate()
+        {
+            let (dy, dx) = ((k / 3) as usize, (k % 3) as usize);
+            // Back to plane coordinates; a −∞ pad only wins over −∞ input, and then
+            // the nearest input element takes the gradient.
+            let iy = (2 * oy + dy).saturating_sub(1).min(h - 1);
+            let ix = (2 * ox + dx).saturating_sub(1).min(w - 1);
+            *a = (iy * w + ix) as u32;
+        }
+    }
+}
+
+/// The forward op; keeps each window's argmax for its backward pass.
+struct MaxPool {
+    arg: Arc<Mutex<Vec<u32>>>,
+}
 
 impl CustomOp1 for MaxPool {
     fn name(&self) -> &'static str {
@@ -47,28 +97,40 @@ impl CustomOp1 for MaxPool {
         let x = slice(s, l, "max pool")?;
         let (oh, ow) = (out_size(h), out_size(w));
         let mut y = vec![0f32; planes * oh * ow];
-        y.par_chunks_mut((oh * ow).max(1))
-            .zip(x.par_chunks((h * w).max(1)))
-            .for_each(|(y, plane)| {
-                for oy in 0..oh {
-                    for ox in 0..ow {
-                        y[oy * ow + ox] = plane[argmax(plane, h, w, oy, ox)];
-                    }
-                }
-            });
+        let mut arg = vec![0u32; planes * oh * ow];
+        if h > 0 && w > 0 {
+            y.par_chunks_mut(oh * ow)
+                .zip(arg.par_chunks_mut(oh * ow))
+                .zip(x.par_chunks(h * w))
+                .for_each_init(Vec::new, |pad, ((y, arg), plane)| {
+                    pool_plane(plane, h, w, pad, y, arg)
+                });
+        }
+        *self
+            .arg
+            .lock()
+            .map_err(|_| candle_core::Error::Msg("max-pool lock poisoned".into()))? = arg;
         let (b, c, _, _) = l.shape().dims4()?;
         Ok((CpuStorage::F32(y), Shape::from((b, c, oh, ow))))
     }
 
     fn bwd(&self, x: &Tensor, _y: &Tensor, dy: &Tensor) -> Result<Option<Tensor>> {
-        Ok(Some(
-            x.apply_op2_no_bwd(&dy.contiguous()?, &MaxPoolBackward)?,
-        ))
+        let arg = self
+            .arg
+            .lock()
+            .map_err(|_| candle_core::Error::Msg("max-pool lock poisoned".into()))?
+            .clone();
+        Ok(Some(x.apply_op2_no_bwd(
+            &dy.contiguous()?,
+            &MaxPoolBackward { arg },
+        )?))
     }
 }
 
 /// `(x, dy) → dx`: each window's gradient to its first maximum.
-struct MaxPoolBackward;
+struct MaxPoolBackward {
+    arg: Vec<u32>,
+}
 
 impl CustomOp2 for MaxPoolBackward {
     fn name(&self) -> &'static str {
@@ -83,23 +145,22 @@ impl CustomOp2 for MaxPoolBackward {
         gl: &Layout,
     ) -> Result<(CpuStorage, Shape)> {
         let (planes, h, w) = plane_dims(xl)?;
-        let x = slice(xs, xl, "max pool backward")?;
         let dy = slice(gs, gl, "max pool backward gradient")?;
+        let _ = xs;
         let (oh, ow) = (out_size(h), out_size(w));
-        if dy.len() != planes * oh * ow {
+        if dy.len() != planes * oh * ow || self.arg.len() != dy.len() {
             candle_core::bail!("max pool backward: gradient of shape {:?}", gl.shape())
         }
-        let mut dx = vec![0f32; x.len()];
-        dx.par_chunks_mut((h * w).max(1))
-            .zip(x.par_chunks((h * w).max(1)))
-            .zip(dy.par_chunks((oh * ow).max(1)))
-            .for_each(|((dx, plane), g)| {
-                for oy in 0..oh {
-                    for ox in 0..ow {
-                        dx[argmax(plane, h, w, oy, ox)] += g[oy * ow + ox];
+        let mut dx = vec![0f32; planes * h * w];
+        if h > 0 && w > 0 {
+            dx.par_chunks_mut(h * w)
+                .zip(dy.par_chunks(oh * ow).zip(self.arg.par_chunks(oh * ow)))
+                .for_each(|(dx, (g, arg))| {
+                    for (&gv, &a) in g.iter().zip(arg) {
+                        dx[a as usize] += gv;
                     }
-                }
-            });
+                });
+        }
         Ok((CpuStorage::F32(dx), xl.shape().clone()))
     }
 }
@@ -111,7 +172,9 @@ pub fn max_pool_3x3_s2_p1_nonneg(x: &Tensor) -> Result<Tensor> {
     if !ours(x) {
         return composite(x);
     }
-    x.contiguous()?.apply_op1(MaxPool)
+    x.contiguous()?.apply_op1(MaxPool {
+        arg: Arc::new(Mutex::new(Vec::new())),
+    })
 }
 
 /// The composite of candle ops this op replaced: pad with zeros, then take the
