@@ -202,8 +202,13 @@ impl CandleModel {
 
     /// One training step as `tat-sumo train` takes it; seconds.
     fn train_step_s(&mut self) -> Result<f64, ModelBenchError> {
-        let [image, lidar, target, gt] = &self.batch;
         let t0 = Instant::now();
+        crate::model::kernels::on_pool(|| self.train_step())?;
+        Ok(t0.elapsed().as_secs_f64())
+    }
+
+    fn train_step(&mut self) -> Result<(), ModelBenchError> {
+        let [image, lidar, target, gt] = &self.batch;
         let inputs = ModelInputs::new(image).lidar(lidar).target(target);
         let w = self
             .model
@@ -221,7 +226,7 @@ impl CandleModel {
         };
         loss.to_scalar::<f32>()?;
         self.opt.backward_step(&loss)?;
-        Ok(t0.elapsed().as_secs_f64())
+        Ok(())
     }
 }
 

@@ -10,7 +10,7 @@
 
 use std::sync::{Arc, Mutex};
 
-use candle_core::{DType, Device, Module, Result, Shape, Tensor, Var, D};
+use candle_core::{DType, Device, Module, Result, Shape, Tensor, Var};
 use candle_nn::{Init, Linear, VarBuilder, VarMap};
 
 use super::config::Activation;
@@ -51,8 +51,8 @@ impl Act {
     }
 }
 
-/// Layer norm over the last dimension (`nn.LayerNorm`: `weight`, `bias`), written
-/// with differentiable ops.
+/// Layer norm over the last dimension (`nn.LayerNorm`: `weight`, `bias`), with a
+/// backward pass (candle-nn's fused kernel has none).
 #[derive(Clone, Debug)]
 pub(crate) struct LayerNorm {
     weight: Tensor,
@@ -70,13 +70,14 @@ impl LayerNorm {
 
 impl Module for LayerNorm {
     fn forward(&self, xs: &Tensor) -> Result<Tensor> {
-        candle_nn::ops::layer_norm_slow(xs, &self.weight, &self.bias, NORM_EPS as f32)
+        // Our one-pass kernel (candle's `layer_norm_slow` without it).
+        super::kernels::layer_norm(xs, &self.weight, &self.bias, NORM_EPS as f32)
     }
 }
 
 /// Softmax over the last dimension that gradients flow through.
 pub(crate) fn softmax_last(xs: &Tensor) -> Result<Tensor> {
-    candle_nn::ops::softmax(xs, D::Minus1)
+    super::kernels::softmax_last(xs)
 }
 
 /// SplitMix64 (Steele, Lea, Flood 2014): a tiny, fast, well-mixed generator; enough

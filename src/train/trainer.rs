@@ -360,15 +360,18 @@ pub fn train(
             });
             for samples in rx {
                 let b = batch(&samples, &device)?;
-                let (loss, _, _) = loss_of(&model, &b, Mode::Train, cfg.loss)?;
-                let v = loss.to_dtype(DType::F64)?.to_scalar::<f64>()?;
-                if !v.is_finite() {
-                    return Err(TrainError::Bad(format!(
-                        "epoch {}: the loss is {v}",
-                        epoch + 1
-                    )));
-                }
-                opt.backward_step(&loss)?;
+                let v = crate::model::kernels::on_pool(|| -> Result<f64, TrainError> {
+                    let (loss, _, _) = loss_of(&model, &b, Mode::Train, cfg.loss)?;
+                    let v = loss.to_dtype(DType::F64)?.to_scalar::<f64>()?;
+                    if !v.is_finite() {
+                        return Err(TrainError::Bad(format!(
+                            "epoch {}: the loss is {v}",
+                            epoch + 1
+                        )));
+                    }
+                    opt.backward_step(&loss)?;
+                    Ok(v)
+                })?;
                 loss_sum += v * samples.len() as f64;
                 seen += samples.len();
                 if let Some(pb) = &bar {
@@ -437,7 +440,8 @@ fn validate(
     for chunk in idx.chunks(cfg.batch_size.max(1)) {
         let samples: Vec<Sample> = chunk.iter().map(|&i| set.sample(i, None)).collect();
         let b = batch(&samples, &device)?;
-        let (l, a, f) = loss_of(model, &b, Mode::Eval, cfg.loss)?;
+        let (l, a, f) =
+            crate::model::kernels::on_pool(|| loss_of(model, &b, Mode::Eval, cfg.loss))?;
         loss += l.to_dtype(DType::F64)?.to_scalar::<f64>()? * samples.len() as f64;
         ade += a;
         fde += f;

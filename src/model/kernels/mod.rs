@@ -1,8 +1,8 @@
 //! Our own CPU kernels for the ResNet trunks, as candle custom ops with their
 //! backward passes: convolution (im2col + GEMM, both gradients), training-mode batch
 //! norm (optionally fused with the ReLU after it), the residual add + ReLU, the
-//! stem's 3×3/2 max-pool, the fusion's block mean and upsampled add, and a fused
-//! AdamW step.
+//! stem's 3×3/2 max-pool, the fusion's block mean and upsampled add, layer norm, softmax,
+//! and a fused AdamW step.
 //!
 //! Why: a compact TAT-CT training step (batch 16, 128×128, 2 cores) spent most of its
 //! time in candle 0.11.1's convolutions: its `conv_transpose2d` (the input gradient
@@ -20,14 +20,18 @@
 mod adamw;
 mod conv;
 mod grid;
+mod layer_norm;
 mod norm;
 mod pool;
+mod softmax;
 
 pub use adamw::AdamW;
 pub use conv::conv2d;
 pub use grid::{add_upsampled, block_mean};
+pub use layer_norm::layer_norm;
 pub use norm::{add_relu, batch_norm_train, BatchStats};
 pub use pool::max_pool_3x3_s2_p1_nonneg;
+pub use softmax::softmax_last;
 
 use std::sync::atomic::{AtomicBool, Ordering};
 
@@ -43,6 +47,15 @@ pub fn set_enabled(on: bool) {
 
 pub fn enabled() -> bool {
     ENABLED.load(Ordering::Relaxed)
+}
+
+/// Runs `f` (a forward pass, a training step) on a thread of the pool our kernels
+/// and candle's GEMMs use, so that their parallel loops start from inside the pool
+/// (the calling thread takes a share of the work, no cross-pool wake-up and sleep
+/// per op). Interleaved compact training steps on this machine: median 503 ms
+/// inside, 554 ms outside.
+pub fn on_pool<R: Send>(f: impl FnOnce() -> R + Send) -> R {
+    candle_core::utils::with_threadpool(f)
 }
 
 /// Whether our kernels apply: enabled, `f32` on the CPU.
