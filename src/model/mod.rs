@@ -84,9 +84,22 @@ pub use weights::{load, save};
 /// third of its samples in that spin (`BarrierGuard::drop`); `tat-sumo bench model`
 /// measured 9.6–11.5 samples/s with the pool and 25.4–26.5 without it
 /// (batch-1 forward 23–36 ms against 15–17 ms), interleaved runs on this machine.
+///
+/// It also tells glibc's allocator to keep freed memory for reuse (no `mmap` per
+/// buffer up to 32 MiB, no trimming): every op allocates its output afresh, and a
+/// fresh mapping costs a page fault per 4 KiB and the kernel zeroing it. Page faults
+/// were 6 % of a compact training step; with these settings the step took 7–8 %
+/// less (interleaved runs, both decoders).
 pub fn init_cpu_threads() {
     if std::env::var_os("CANDLE_NUM_THREADS").is_none() {
         // Edition 2021: set_var is safe; called before any thread is started.
         std::env::set_var("CANDLE_NUM_THREADS", "1");
+    }
+    #[cfg(all(target_os = "linux", target_env = "gnu"))]
+    // SAFETY: mallopt only changes allocator parameters; called before other threads.
+    unsafe {
+        libc::mallopt(libc::M_MMAP_THRESHOLD, 32 << 20);
+        libc::mallopt(libc::M_TRIM_THRESHOLD, i32::MAX);
+        libc::mallopt(libc::M_TOP_PAD, 64 << 20);
     }
 }

@@ -10,7 +10,7 @@
 use candle_core::{CpuStorage, CustomOp1, CustomOp2, Layout, Result, Shape, Tensor};
 use rayon::prelude::*;
 
-use super::{ours, slice};
+use super::{min_items, ours, slice};
 
 /// Block sizes of one map/grid pair.
 #[derive(Clone, Copy, Debug)]
@@ -75,6 +75,7 @@ impl CustomOp1 for BlockMean {
         let mut y = vec![0f32; bl.planes * bl.grid_len()];
         y.par_chunks_mut(bl.grid_len())
             .zip(x.par_chunks(bl.map_len()))
+            .with_min_len(min_items(bl.map_len()))
             .for_each(|(y, x)| {
                 bl.for_each_block_row(|gi, start, len| {
                     y[gi] += x[start..start + len].iter().sum::<f32>();
@@ -122,6 +123,7 @@ impl CustomOp2 for AddUpsampled {
         let mut y = map.to_vec();
         y.par_chunks_mut(bl.map_len())
             .zip(grid.par_chunks(bl.grid_len()))
+            .with_min_len(min_items(bl.map_len()))
             .for_each(|(y, g)| {
                 bl.for_each_block_row(|gi, start, len| {
                     for v in &mut y[start..start + len] {

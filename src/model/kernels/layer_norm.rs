@@ -7,7 +7,7 @@
 use candle_core::{CpuStorage, CustomOp3, Layout, Result, Shape, Tensor};
 use rayon::prelude::*;
 
-use super::{ours, slice};
+use super::{min_items, ours, slice};
 
 /// Rows per parallel task.
 const ROWS: usize = 64;
@@ -47,6 +47,7 @@ impl CustomOp3 for LayerNorm {
         let mut y = vec![0f32; x.len()];
         y.par_chunks_mut(d * ROWS)
             .zip(x.par_chunks(d * ROWS))
+            .with_min_len(min_items(d * ROWS))
             .for_each(|(y, x)| {
                 for (y, x) in y.chunks_exact_mut(d).zip(x.chunks_exact(d)) {
                     let (mu, rs) = row_stats(x, self.eps);
@@ -108,6 +109,7 @@ impl CustomOp3 for LayerNormBackward {
         let partials: Vec<Vec<f32>> = dx
             .par_chunks_mut(d * ROWS)
             .zip(x.par_chunks(d * ROWS).zip(dy.par_chunks(d * ROWS)))
+            .with_min_len(min_items(d * ROWS))
             .map(|(dx, (x, dy))| {
                 let mut acc = vec![0f32; 2 * d];
                 let (dw, db) = acc.split_at_mut(d);

@@ -72,6 +72,15 @@ fn slice<'a>(s: &'a CpuStorage, l: &Layout, what: &str) -> Result<&'a [f32]> {
     }
 }
 
+/// Fewest elements worth sharing with another thread: below it a loop runs on the
+/// calling thread (waking a sleeping worker costs more than such work).
+const PAR_MIN: usize = 1 << 15;
+
+/// Rayon's `with_min_len` for items of `per_item` elements each.
+fn min_items(per_item: usize) -> usize {
+    (PAR_MIN / per_item.max(1)).max(1)
+}
+
 /// Threads of the pool our kernels run on (rayon's global pool, as candle's own
 /// convolutions).
 fn threads() -> usize {

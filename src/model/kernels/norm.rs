@@ -11,7 +11,7 @@ use std::sync::{Arc, Mutex};
 use candle_core::{CpuStorage, CustomOp2, CustomOp3, Layout, Result, Shape, Tensor};
 use rayon::prelude::*;
 
-use super::{ours, slice};
+use super::{min_items, ours, slice};
 
 /// Per-channel batch statistics of one forward pass: mean, 1/√(var + eps), and the
 /// biased variance (for the running statistics).
@@ -103,6 +103,7 @@ impl CustomOp3 for BatchNormTrain {
         // f32 within a plane, f64 across planes).
         let (mean, var): (Vec<f32>, Vec<f32>) = (0..c)
             .into_par_iter()
+            .with_min_len(min_items(b * hw))
             .map(|ch| {
                 let planes = || (0..b).map(|n| &x[(n * c + ch) * hw..(n * c + ch + 1) * hw]);
                 let sum: f64 = planes().map(|p| lane_sum(p, |v| v)).sum();
@@ -122,6 +123,7 @@ impl CustomOp3 for BatchNormTrain {
         y.par_chunks_mut(hw.max(1))
             .zip(x.par_chunks(hw.max(1)))
             .enumerate()
+            .with_min_len(min_items(hw))
             .for_each(|(i, (y, x))| {
                 let ch = i % c;
                 let scale = gamma[ch] * inv_std[ch];
@@ -205,6 +207,7 @@ impl CustomOp3 for BatchNormBackward {
         // Σ g and Σ g·x̂ per channel, g the gradient through the ReLU's mask.
         let (sum_g, sum_gx): (Vec<f64>, Vec<f64>) = (0..c)
             .into_par_iter()
+            .with_min_len(min_items(b * hw))
             .map(|ch| {
                 let (mut sg, mut sgx) = (0f64, 0f64);
                 for n in 0..b {
@@ -223,6 +226,7 @@ impl CustomOp3 for BatchNormBackward {
         out[..x.len()]
             .par_chunks_mut(hw.max(1))
             .enumerate()
+            .with_min_len(min_items(hw))
             .for_each(|(p, dx)| {
                 let ch = p % c;
                 let (mu, is) = (st.mean[ch], st.inv_std[ch]);
@@ -300,6 +304,7 @@ impl CustomOp2 for AddRelu {
         const CHUNK: usize = 1 << 14;
         y.par_chunks_mut(CHUNK)
             .zip(a.par_chunks(CHUNK).zip(b.par_chunks(CHUNK)))
+            .with_min_len(min_items(CHUNK))
             .for_each(|(y, (a, b))| {
                 for ((o, &u), &v) in y.iter_mut().zip(a).zip(b) {
                     *o = (u + v).max(0.0);
@@ -341,6 +346,7 @@ impl CustomOp2 for ReluMask {
         const CHUNK: usize = 1 << 14;
         out.par_chunks_mut(CHUNK)
             .zip(g.par_chunks(CHUNK).zip(y.par_chunks(CHUNK)))
+            .with_min_len(min_items(CHUNK))
             .for_each(|(o, (g, y))| {
                 for ((o, &g), &y) in o.iter_mut().zip(g).zip(y) {
                     *o = if y > 0.0 { g } else { 0.0 };

@@ -5,7 +5,7 @@
 use candle_core::{CpuStorage, CustomOp1, CustomOp2, Layout, Result, Shape, Tensor, D};
 use rayon::prelude::*;
 
-use super::{ours, slice};
+use super::{min_items, ours, slice};
 
 const ROWS: usize = 64;
 
@@ -22,6 +22,7 @@ impl CustomOp1 for Softmax {
         let mut y = vec![0f32; x.len()];
         y.par_chunks_mut(d * ROWS)
             .zip(x.par_chunks(d * ROWS))
+            .with_min_len(min_items(d * ROWS))
             .for_each(|(y, x)| {
                 for (y, x) in y.chunks_exact_mut(d).zip(x.chunks_exact(d)) {
                     let m = x.iter().copied().fold(f32::NEG_INFINITY, f32::max);
@@ -70,6 +71,7 @@ impl CustomOp2 for SoftmaxBackward {
         let mut dx = vec![0f32; y.len()];
         dx.par_chunks_mut(d * ROWS)
             .zip(y.par_chunks(d * ROWS).zip(g.par_chunks(d * ROWS)))
+            .with_min_len(min_items(d * ROWS))
             .for_each(|(dx, (y, g))| {
                 for ((dx, y), g) in dx
                     .chunks_exact_mut(d)
