@@ -7,6 +7,11 @@
 # netgenerate and the tools, no apt needed) is installed into .venv. traci, sumolib and
 # libsumo of the same version are always installed there (sumolib checks `net info`,
 # traci and libsumo are what `bench traci` compares against).
+#
+# PyTorch is deliberately not installed (no test needs it; the wheel is several GB):
+# `tat-sumo bench model` compares against it when it is there, after
+#   .venv/bin/python -m pip install torch
+# and skips its rows with a note otherwise.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 venv="$root/.venv"
