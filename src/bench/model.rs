@@ -40,7 +40,7 @@ pub struct ModelBenchConfig {
     pub train_steps: usize,
     pub batch: usize,
     /// Also time training of the `paper` preset (about 24 GFLOP a sample forward:
-    /// minutes per round even in PyTorch, so off by default).
+    /// tens of seconds a step at batch 16, minutes a round, so off by default).
     pub paper_train: bool,
     /// Run the PyTorch rows (when torch is importable).
     pub pytorch: bool,
@@ -328,8 +328,9 @@ pub fn run(
         let train = preset != "paper" || cfg.paper_train;
         if !train {
             notes.push(format!(
-                "{preset}: training not timed (about {:.0} GFLOP a sample forward, a batch \
-                 of {} takes minutes a step on 2 cores; --paper-train times it)",
+                "{preset}: training not timed (about {:.0} GFLOP a sample forward: a step \
+                 at batch {} takes tens of seconds on 2 cores, a bench round minutes; \
+                 --paper-train times it)",
                 crate::model::forward_flops(&ModelConfig::preset(preset)?).gflops(),
                 cfg.batch
             ));

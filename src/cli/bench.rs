@@ -42,7 +42,7 @@ pub enum BenchCommand {
         train_steps: usize,
         #[arg(long, default_value_t = 16)]
         batch: usize,
-        /// Also time the paper preset's training (minutes a step).
+        /// Also time the paper preset's training (tens of seconds a step).
         #[arg(long)]
         paper_train: bool,
         /// Candle rows only.

@@ -1,16 +1,18 @@
-//! Our own CPU kernels for the ResNet trunks, as candle custom ops with their
+//! Our own CPU kernels for the driving model, as candle custom ops with their
 //! backward passes: convolution (im2col + GEMM, both gradients), training-mode batch
 //! norm (optionally fused with the ReLU after it), the residual add + ReLU, the
-//! stem's 3×3/2 max-pool, the fusion's block mean and upsampled add, layer norm, softmax,
-//! and a fused AdamW step.
+//! stem's 3×3/2 max-pool, the fusion's block mean and upsampled add, layer norm,
+//! softmax; and a fused AdamW step.
 //!
 //! Why: a compact TAT-CT training step (batch 16, 128×128, 2 cores) spent most of its
 //! time in candle 0.11.1's convolutions: its `conv_transpose2d` (the input gradient
 //! of every convolution) is a direct loop of `c_in`-long dot products, its kernel
 //! gradient re-runs the tiled forward on transposed tensors, and its batch norm is
 //! a dozen element-wise passes forward and as many backward (`tat-sumo bench model`
-//! measured candle 14–17× slower than PyTorch on the same graph before these
-//! kernels; the numbers after them are in that bench's output).
+//! measured candle 14–17× slower than PyTorch's training on the same graph before
+//! these kernels, 3.5 against 60 samples/s for compact TAT-CT; with them 47 against
+//! 85, and 12 with candle's own ops under the same process settings: README
+//! "Speed of the model on the CPU").
 //!
 //! Every op here takes `f32` tensors on the CPU, NCHW, and is tested against
 //! candle's own ops (values and gradients) in this module's tests; the callers
