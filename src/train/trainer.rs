@@ -11,10 +11,11 @@
 
 use super::samples::{Sample, SampleConfig, SampleSet, Split, WAYPOINTS};
 use crate::model::config::DecoderKind;
+use crate::model::kernels::AdamW;
 use crate::model::weights::{load_weights, save};
 use crate::model::{DrivingModel, Mode, ModelConfig, ModelError, ModelInputs, Prediction};
 use candle_core::{DType, Device, Tensor};
-use candle_nn::{AdamW, Optimizer, ParamsAdamW};
+use candle_nn::{Optimizer, ParamsAdamW};
 use rand::seq::SliceRandom;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
@@ -370,15 +371,18 @@ pub fn train(
             });
             for samples in rx {
                 let b = batch(&samples, &device)?;
-                let (loss, _, _) = loss_of(&model, &b, Mode::Train, cfg.loss)?;
-                let v = loss.to_dtype(DType::F64)?.to_scalar::<f64>()?;
-                if !v.is_finite() {
-                    return Err(TrainError::Bad(format!(
-                        "epoch {}: the loss is {v}",
-                        epoch + 1
-                    )));
-                }
-                opt.backward_step(&loss)?;
+                let v = crate::model::kernels::on_pool(|| -> Result<f64, TrainError> {
+                    let (loss, _, _) = loss_of(&model, &b, Mode::Train, cfg.loss)?;
+                    let v = loss.to_dtype(DType::F64)?.to_scalar::<f64>()?;
+                    if !v.is_finite() {
+                        return Err(TrainError::Bad(format!(
+                            "epoch {}: the loss is {v}",
+                            epoch + 1
+                        )));
+                    }
+                    opt.backward_step(&loss)?;
+                    Ok(v)
+                })?;
                 loss_sum += v * samples.len() as f64;
                 seen += samples.len();
                 if let Some(pb) = &bar {
@@ -455,7 +459,8 @@ fn validate(
     for chunk in idx.chunks(cfg.batch_size.max(1)) {
         let samples: Vec<Sample> = chunk.iter().map(|&i| set.sample(i, None)).collect();
         let b = batch(&samples, &device)?;
-        let (l, a, f) = loss_of(model, &b, Mode::Eval, cfg.loss)?;
+        let (l, a, f) =
+            crate::model::kernels::on_pool(|| loss_of(model, &b, Mode::Eval, cfg.loss))?;
         loss += l.to_dtype(DType::F64)?.to_scalar::<f64>()? * samples.len() as f64;
         ade += a;
         fde += f;
