@@ -35,6 +35,8 @@ pub enum Command {
     Dataset(data::DatasetArgs),
     /// Train a driving model (TAT, GRU, CILRS) on collected datasets.
     Train(train::TrainArgs),
+    /// Trained model directories: `model export` (f16 weights, for shipping).
+    Model(train::ModelArgs),
     /// Questions about a road network (`net info`).
     Net(net::NetArgs),
     /// Route files: generate (`routes gen`) and check (`routes check`).
@@ -53,6 +55,7 @@ pub fn run(cli: Cli) -> anyhow::Result<ExitCode> {
         Command::Collect(args) => data::collect(args),
         Command::Dataset(args) => data::dataset(args),
         Command::Train(args) => train::run(args),
+        Command::Model(args) => train::model(args),
         Command::Net(args) => net::run(args),
         Command::Routes(args) => routes::run(args),
         Command::Bench(args) => bench::run(args),

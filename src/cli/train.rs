@@ -121,3 +121,57 @@ pub fn run(args: TrainArgs) -> anyhow::Result<ExitCode> {
     }
     Ok(ExitCode::SUCCESS)
 }
+
+#[derive(Debug, Args)]
+pub struct ModelArgs {
+    #[command(subcommand)]
+    pub command: ModelCommand,
+}
+
+#[derive(Debug, clap::Subcommand)]
+pub enum ModelCommand {
+    /// Copy a trained model directory (config.json, model.safetensors, rig.json) for
+    /// shipping, the weights in f16 (half the size; loaded back as f32).
+    Export {
+        /// A model directory written by `tat-sumo train` (its `best/` or the last epoch).
+        src: PathBuf,
+        #[arg(long)]
+        out: PathBuf,
+        /// Keep the weights in f32.
+        #[arg(long)]
+        f32: bool,
+    },
+}
+
+pub fn model(args: ModelArgs) -> anyhow::Result<ExitCode> {
+    use crate::model::weights;
+    let ModelCommand::Export { src, out, f32 } = args.command;
+    let (model, varmap) = weights::load(&src, &candle_core::Device::Cpu)
+        .with_context(|| format!("reading the model in {}", src.display()))?;
+    let rig_src = src.join(crate::agent::neural::RIG_FILE);
+    anyhow::ensure!(
+        rig_src.is_file(),
+        "{}: missing; a model directory needs the rig it was trained with",
+        rig_src.display()
+    );
+    std::fs::create_dir_all(&out).with_context(|| format!("creating {}", out.display()))?;
+    weights::write_config(&out.join(weights::CONFIG_FILE), model.config())?;
+    let dst = out.join(weights::WEIGHTS_FILE);
+    if f32 {
+        weights::save_weights(&dst, &varmap)?;
+    } else {
+        weights::save_weights_f16(&dst, &varmap)?;
+    }
+    let rig_dst = out.join(crate::agent::neural::RIG_FILE);
+    std::fs::copy(&rig_src, &rig_dst)
+        .with_context(|| format!("copying {} to {}", rig_src.display(), rig_dst.display()))?;
+    let bytes = std::fs::metadata(&dst).map(|m| m.len()).unwrap_or(0);
+    println!(
+        "{}: {} parameters, {:.1} MB of weights ({})",
+        out.display(),
+        weights::parameter_count(&varmap),
+        bytes as f64 / 1e6,
+        if f32 { "f32" } else { "f16" }
+    );
+    Ok(ExitCode::SUCCESS)
+}

@@ -437,6 +437,37 @@ fn same_seed_same_model_and_save_load_gives_identical_outputs() {
 }
 
 #[test]
+fn f16_weights_load_close_to_the_f32_model() {
+    let dev = Device::Cpu;
+    let dir = tempfile::tempdir().unwrap();
+    let cfg = tiny(DecoderKind::TatCt);
+    let data = batch(&cfg, 2, 9);
+    let (model, varmap) = DrivingModel::init(&cfg, &dev, 11).unwrap();
+    model.forward(&inputs(&data), Mode::Train).unwrap();
+    let before = output_tensors(&model.forward(&inputs(&data), Mode::Eval).unwrap());
+    let full = dir.path().join("f32.safetensors");
+    let half = dir.path().join("f16.safetensors");
+    super::weights::save_weights(&full, &varmap).unwrap();
+    super::weights::save_weights_f16(&half, &varmap).unwrap();
+    let (f32_len, f16_len) = (
+        std::fs::metadata(&full).unwrap().len(),
+        std::fs::metadata(&half).unwrap().len(),
+    );
+    assert!(
+        f16_len * 10 < f32_len * 6,
+        "f16 {f16_len} B vs f32 {f32_len} B"
+    );
+    let (twin, twin_vars) = DrivingModel::init(&cfg, &dev, 12).unwrap();
+    load_weights(&half, &twin_vars).unwrap();
+    let after = output_tensors(&twin.forward(&inputs(&data), Mode::Eval).unwrap());
+    for (a, b) in before.iter().zip(&after) {
+        let d = max_abs_diff(a, b);
+        // f16 keeps ~3 decimal digits; the outputs are waypoints of a few metres.
+        assert!(d > 0.0 && d < 0.05, "f16 weights changed an output by {d}");
+    }
+}
+
+#[test]
 fn loading_mismatched_weights_names_the_file_and_keys() {
     let dev = Device::Cpu;
     let dir = tempfile::tempdir().unwrap();

@@ -99,6 +99,34 @@ pub fn save_weights(path: &Path, varmap: &VarMap) -> Result<(), ModelError> {
     std::fs::rename(&tmp, path).map_err(io_err(path))
 }
 
+/// Writes every variable of `varmap` to a safetensors file with the trained
+/// parameters in half precision (f16) and the batch norms' running statistics in
+/// f32 — for shipping a model in git at half the size; [`load_weights`] converts
+/// back to the model's dtype. Running variances stay f32 because small ones would
+/// fall into f16's subnormal range, where relative precision is lost.
+pub fn save_weights_f16(path: &Path, varmap: &VarMap) -> Result<(), ModelError> {
+    let tmp = temp_beside(path);
+    let wrap = |source| ModelError::WeightsFile {
+        path: tmp.clone(),
+        source,
+    };
+    let tensors = {
+        let data = varmap.data().lock().unwrap_or_else(|e| e.into_inner());
+        let mut out = std::collections::HashMap::new();
+        for (name, var) in data.iter() {
+            let dtype = if is_buffer(name) {
+                candle_core::DType::F32
+            } else {
+                candle_core::DType::F16
+            };
+            out.insert(name.clone(), var.as_tensor().to_dtype(dtype).map_err(wrap)?);
+        }
+        out
+    };
+    candle_core::safetensors::save(&tensors, &tmp).map_err(wrap)?;
+    std::fs::rename(&tmp, path).map_err(io_err(path))
+}
+
 /// Sets every variable of `varmap` from a safetensors file whose keys match exactly
 /// (see the module docs); values are converted to each variable's dtype and device.
 pub fn load_weights(path: &Path, varmap: &VarMap) -> Result<(), ModelError> {
