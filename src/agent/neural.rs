@@ -40,6 +40,88 @@ pub enum LoadError {
     },
 }
 
+/// Transfuser 2022's creep controller (`submission_agent.py`): a model without a
+/// speed input that stands still sees much the same scene tick after tick and may
+/// never start again (the inertia problem). After `stuck_s` at a standstill the ego
+/// is driven at `speed` for `duration_s`, steered by the waypoints, unless the LiDAR
+/// sees an obstacle in the box just ahead — then it brakes.
+///
+/// Transfuser counts 1100/2 agent steps at 10 Hz and creeps 30/2 of them: 55 s and
+/// 1.5 s. Its safety box is 0–3 m ahead of the LiDAR, ±1.066 m to the side and
+/// 0.5–1.45 m above the road; here it is read from the BEV's obstacle channel
+/// (anything above 0.2 m), which the agent has at every tick.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Creep {
+    pub stuck_s: f64,
+    pub duration_s: f64,
+    /// m/s
+    pub speed: f64,
+    /// Below this speed (m/s) the ego counts as standing.
+    pub standstill_below: f64,
+    pub box_ahead_m: f64,
+    pub box_half_width_m: f64,
+}
+
+impl Default for Creep {
+    fn default() -> Self {
+        Creep {
+            stuck_s: 55.0,
+            duration_s: 1.5,
+            speed: 4.0,
+            standstill_below: 0.1,
+            box_ahead_m: 3.0,
+            box_half_width_m: 1.066,
+        }
+    }
+}
+
+/// Where the creep controller is: standing since, creeping until (simulation time).
+#[derive(Clone, Copy, Debug, Default)]
+struct CreepState {
+    standing_since: Option<f64>,
+    creeping_until: Option<f64>,
+}
+
+impl CreepState {
+    /// Whether the creep drives at `time` (s) with the ego at `speed` (m/s): it
+    /// starts after `stuck_s` at a standstill and lasts `duration_s`.
+    fn step(&mut self, c: &Creep, time: f64, speed: f64) -> bool {
+        if let Some(until) = self.creeping_until {
+            if time < until {
+                return true;
+            }
+            self.creeping_until = None;
+        }
+        if speed >= c.standstill_below {
+            self.standing_since = None;
+            return false;
+        }
+        let since = *self.standing_since.get_or_insert(time);
+        if time - since >= c.stuck_s {
+            self.standing_since = None;
+            self.creeping_until = Some(time + c.duration_s);
+            return true;
+        }
+        false
+    }
+}
+
+/// Whether the BEV's obstacle channel (1) has a return in the creep's safety box.
+fn obstacle_in_box(bev: &crate::sensors::Bev, cfg: &crate::sensors::BevConfig, c: &Creep) -> bool {
+    // Sample the box at half a pixel, so that every pixel it touches is looked at.
+    let step = 0.5 / cfg.pixels_per_meter.max(1e-3);
+    let nx = (c.box_ahead_m / step).ceil() as usize;
+    let ny = (2.0 * c.box_half_width_m / step).ceil() as usize;
+    (0..=nx).any(|i| {
+        (0..=ny).any(|j| {
+            let x = (i as f64 * step).min(c.box_ahead_m);
+            let y = (-c.box_half_width_m + j as f64 * step).min(c.box_half_width_m);
+            cfg.pixel(x, y)
+                .is_some_and(|(r, col)| r < bev.rows && col < bev.cols && bev.at(1, r, col) > 0.0)
+        })
+    })
+}
+
 /// A trained model driving the ego.
 pub struct NeuralAgent {
     name: String,
@@ -51,6 +133,8 @@ pub struct NeuralAgent {
     waypoints: Vec<Point2>,
     cilrs_control: Option<Control>,
     device: Device,
+    creep: Option<Creep>,
+    creep_state: CreepState,
 }
 
 impl NeuralAgent {
@@ -86,7 +170,15 @@ impl NeuralAgent {
             waypoints: Vec::new(),
             cilrs_control: None,
             device,
+            creep: None,
+            creep_state: CreepState::default(),
         })
+    }
+
+    /// With Transfuser 2022's creep controller (see [`Creep`]).
+    pub fn with_creep(mut self, creep: Creep) -> Self {
+        self.creep = Some(creep);
+        self
     }
 
     fn fail(&self, message: impl std::fmt::Display) -> AgentError {
@@ -202,6 +294,7 @@ impl Agent for NeuralAgent {
         self.tick = 0;
         self.waypoints.clear();
         self.cilrs_control = None;
+        self.creep_state = CreepState::default();
     }
 
     fn run_step(&mut self, input: &AgentInput<'_>) -> Result<AgentOutput, AgentError> {
@@ -217,9 +310,30 @@ impl Agent for NeuralAgent {
                 waypoints: Vec::new(),
             });
         }
-        let control = self
-            .controller
-            .step(&self.waypoints, MetersPerSecond(input.speed));
+        let speed = MetersPerSecond(input.speed);
+        let creep = self.creep;
+        let control = match creep {
+            Some(c) if self.creep_state.step(&c, input.time, input.speed) => {
+                // An image-only model has no LiDAR to check the box with.
+                let blocked = input
+                    .observation
+                    .and_then(|o| o.bev.as_ref())
+                    .is_some_and(|bev| obstacle_in_box(bev, &self.rig.bev, &c));
+                if blocked {
+                    Control::STOP
+                } else {
+                    let mut u = self.controller.step_forced(
+                        &self.waypoints,
+                        speed,
+                        MetersPerSecond(c.speed),
+                    );
+                    // Transfuser 2022 halves the steer while creeping.
+                    u.steer *= 0.5;
+                    u
+                }
+            }
+            _ => self.controller.step(&self.waypoints, speed),
+        };
         Ok(AgentOutput {
             control,
             waypoints: self.waypoints.clone(),
@@ -232,4 +346,74 @@ impl Agent for NeuralAgent {
 pub fn default_model_dir(name: &str) -> PathBuf {
     let dir = if name == "tat" { "tat-ct" } else { name };
     crate::provision::project_root().join("models").join(dir)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::sensors::{Bev, BevConfig};
+
+    #[test]
+    fn creep_starts_after_the_stuck_time_lasts_its_duration_and_restarts_the_count() {
+        let c = Creep::default();
+        let mut st = CreepState::default();
+        let dt = 0.05;
+        let ticks = |t0: f64, t1: f64| {
+            (0..)
+                .map(move |k| t0 + k as f64 * dt)
+                .take_while(move |&t| t < t1)
+        };
+        // Moving: never.
+        assert!(ticks(0.0, 100.0).all(|t| !st.step(&c, t, 3.0)));
+        // Standing from 100 s: nothing until 155 s, then 1.5 s of creep.
+        assert!(ticks(100.0, 154.9).all(|t| !st.step(&c, t, 0.0)));
+        let creeping: Vec<f64> = ticks(154.9, 160.0)
+            .filter(|&t| st.step(&c, t, 0.0))
+            .collect();
+        let (first, last) = (creeping[0], *creeping.last().unwrap());
+        assert!((first - 155.0).abs() < dt + 1e-9, "creep began at {first}");
+        assert!(
+            last < 156.5 + 1e-9 && last > 156.4 - 1e-9,
+            "creep ended at {last}"
+        );
+        // Still standing after it: the next creep is another 55 s later.
+        assert!(ticks(160.0, 211.0).all(|t| !st.step(&c, t, 0.0)));
+        assert!(ticks(211.0, 212.0).any(|t| st.step(&c, t, 0.0)));
+        // A moment of motion resets the count.
+        let mut st = CreepState::default();
+        assert!(ticks(0.0, 50.0).all(|t| !st.step(&c, t, 0.0)));
+        assert!(!st.step(&c, 50.0, 1.0));
+        assert!(ticks(50.05, 100.0).all(|t| !st.step(&c, t, 0.0)));
+    }
+
+    #[test]
+    fn the_safety_box_sees_obstacles_just_ahead_only() {
+        let cfg = BevConfig::default();
+        let (rows, cols) = cfg.shape();
+        let with = |x: f64, y: f64, ch: usize| {
+            let mut bev = Bev {
+                rows,
+                cols,
+                data: vec![0.0; 2 * rows * cols],
+            };
+            let (r, c) = cfg.pixel(x, y).unwrap();
+            bev.data[(ch * rows + r) * cols + c] = 0.2;
+            bev
+        };
+        let c = Creep::default();
+        assert!(obstacle_in_box(&with(2.0, 0.0, 1), &cfg, &c));
+        assert!(obstacle_in_box(&with(0.1, -1.0, 1), &cfg, &c));
+        assert!(
+            !obstacle_in_box(&with(2.0, 0.0, 0), &cfg, &c),
+            "ground is no obstacle"
+        );
+        assert!(
+            !obstacle_in_box(&with(5.0, 0.0, 1), &cfg, &c),
+            "too far ahead"
+        );
+        assert!(
+            !obstacle_in_box(&with(2.0, 2.0, 1), &cfg, &c),
+            "beside the lane"
+        );
+    }
 }

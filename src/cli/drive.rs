@@ -26,6 +26,11 @@ pub struct DriveArgs {
     /// The model directory of a neural agent (default: `models/<agent>`).
     #[arg(long)]
     pub model: Option<PathBuf>,
+    /// Neural agents without the creep controller (Transfuser 2022's: after 55 s
+    /// at a standstill, 1.5 s at 4 m/s unless the LiDAR sees an obstacle just
+    /// ahead); TAT.md's PID alone.
+    #[arg(long)]
+    pub no_creep: bool,
     /// Seed of SUMO and of the background traffic.
     #[arg(long, default_value_t = 0)]
     pub seed: u64,
@@ -118,23 +123,59 @@ const NEURAL_AGENTS: [&str; 6] = ["tat", "tat-ct", "tat-rt", "tet", "gru", "cilr
 /// Ticks between forward passes of a neural agent (Transfuser's agent: every second).
 const MODEL_EVERY_TICKS: u64 = 2;
 
-/// Make an agent by name; neural agents load `model` (default `models/<name>`).
-pub fn make_agent(name: &str, model: Option<&Path>) -> anyhow::Result<Box<dyn Agent>> {
-    match name {
-        "expert" => Ok(Box::new(crate::agent::expert::ExpertAgent::default())),
-        n if NEURAL_AGENTS.contains(&n) => {
-            let dir = model
-                .map(Path::to_path_buf)
-                .unwrap_or_else(|| crate::agent::neural::default_model_dir(n));
-            Ok(Box::new(
-                crate::agent::neural::NeuralAgent::load(n, &dir, MODEL_EVERY_TICKS)
-                    .with_context(|| format!("--agent {n}: no usable model in {} (train one with `tat-sumo train`, or pass --model DIR)", dir.display()))?,
-            ))
+impl DriveArgs {
+    fn agent_spec(&self) -> AgentSpec {
+        AgentSpec::new(&self.agent, self.model.as_deref(), self.no_creep)
+    }
+}
+
+/// Which agent drives: its name, the model directory of a neural agent (default
+/// `models/<name>`), and whether a neural agent gets the creep controller.
+#[derive(Clone, Debug)]
+pub struct AgentSpec {
+    pub name: String,
+    pub model: Option<PathBuf>,
+    pub creep: bool,
+}
+
+impl AgentSpec {
+    pub fn new(name: &str, model: Option<&Path>, no_creep: bool) -> AgentSpec {
+        AgentSpec {
+            name: name.to_string(),
+            model: model.map(Path::to_path_buf),
+            creep: !no_creep,
         }
-        other => bail!(
-            "--agent {other}: unknown agent (expected expert or one of: {})",
-            NEURAL_AGENTS.join(", ")
-        ),
+    }
+
+    /// Make the agent (loading its model).
+    pub fn make(&self) -> anyhow::Result<Box<dyn Agent>> {
+        match self.name.as_str() {
+            "expert" => Ok(Box::new(crate::agent::expert::ExpertAgent::default())),
+            n if NEURAL_AGENTS.contains(&n) => {
+                let dir = self
+                    .model
+                    .clone()
+                    .unwrap_or_else(|| crate::agent::neural::default_model_dir(n));
+                let agent = crate::agent::neural::NeuralAgent::load(n, &dir, MODEL_EVERY_TICKS)
+                    .with_context(|| format!("--agent {n}: no usable model in {} (train one with `tat-sumo train`, or pass --model DIR)", dir.display()))?;
+                Ok(Box::new(if self.creep {
+                    agent.with_creep(crate::agent::neural::Creep::default())
+                } else {
+                    agent
+                }))
+            }
+            other => bail!(
+                "--agent {other}: unknown agent (expected expert or one of: {})",
+                NEURAL_AGENTS.join(", ")
+            ),
+        }
+    }
+
+    /// A factory for the batch runner: makes one agent first, so that a bad name or
+    /// model is an error here rather than in a worker.
+    pub fn factory(self) -> anyhow::Result<impl Fn() -> Box<dyn Agent> + Sync> {
+        self.make()?;
+        Ok(move || self.make().expect("made once before"))
     }
 }
 
@@ -258,7 +299,7 @@ pub fn run(args: RunArgs) -> anyhow::Result<ExitCode> {
     let out = args.out.clone().unwrap_or_else(|| {
         PathBuf::from("out").join(format!("run-{}-{route_id}", super::net::town_of(&net_path)))
     });
-    make_agent(&args.drive.agent, args.drive.model.as_deref())?;
+    let make = args.drive.agent_spec().factory()?;
     let mut cfg = batch_config(&args.drive, routes, net_path, &net, out.clone(), args.gui);
     cfg.only = vec![route_id];
     cfg.episode.progress_every_s = Some(10.0);
@@ -269,8 +310,6 @@ pub fn run(args: RunArgs) -> anyhow::Result<ExitCode> {
         routes_path.display(),
         args.drive.agent
     );
-    let (agent, model) = (args.drive.agent.clone(), args.drive.model.clone());
-    let make = move || make_agent(&agent, model.as_deref()).expect("checked above");
     if args.record.is_some() {
         eprintln!(
             "building the scene of {} for the recording ...",
@@ -325,7 +364,7 @@ pub fn run(args: RunArgs) -> anyhow::Result<ExitCode> {
 pub fn eval(args: EvalArgs) -> anyhow::Result<ExitCode> {
     let (net_path, net, _) = super::routes::load(&args.routes, args.net.as_deref(), false)?;
     let routes = read_routes(&args.routes, &net, args.drive.carla_coords)?;
-    make_agent(&args.drive.agent, args.drive.model.as_deref())?;
+    let make = args.drive.agent_spec().factory()?;
     let mut cfg = batch_config(&args.drive, routes, net_path, &net, args.out.clone(), false);
     cfg.jobs = args.jobs.max(1);
     cfg.resume = args.resume;
@@ -337,8 +376,6 @@ pub fn eval(args: EvalArgs) -> anyhow::Result<ExitCode> {
         .transpose()
         .map_err(anyhow::Error::msg)?;
     cfg.events.pinned = crate::scenario::events::read_scenarios(&args.routes)?;
-    let (agent, model) = (args.drive.agent.clone(), args.drive.model.clone());
-    let make = move || make_agent(&agent, model.as_deref()).expect("checked above");
     let out = args.out.clone();
     let results = run_batch(&cfg, &make, &|rec, ep, plan, net| {
         report_route(&out, rec, ep, plan, net)
@@ -388,6 +425,11 @@ pub struct RegressArgs {
     /// The model directory of a neural agent (default: `models/<agent>`).
     #[arg(long)]
     pub model: Option<PathBuf>,
+    /// Neural agents without the creep controller (Transfuser 2022's: after 55 s
+    /// at a standstill, 1.5 s at 4 m/s unless the LiDAR sees an obstacle just
+    /// ahead); TAT.md's PID alone.
+    #[arg(long)]
+    pub no_creep: bool,
     /// Scenarios in parallel.
     #[arg(long, default_value_t = 1)]
     pub jobs: usize,
@@ -408,9 +450,7 @@ pub fn regress(args: RegressArgs) -> anyhow::Result<ExitCode> {
         .iter()
         .map(|f| Scenario::read(f))
         .collect::<Result<Vec<_>, _>>()?;
-    make_agent(&args.agent, args.model.as_deref())?;
-    let (agent, model) = (args.agent.clone(), args.model.clone());
-    let make = move || make_agent(&agent, model.as_deref()).expect("checked above");
+    let make = AgentSpec::new(&args.agent, args.model.as_deref(), args.no_creep).factory()?;
     let work = tempfile::tempdir().context("creating a temporary directory")?;
     let root = crate::provision::project_root();
     let queue =

@@ -193,6 +193,28 @@ impl WaypointController {
         waypoints: &[Point2],
         speed: MetersPerSecond,
     ) -> (Control, ControlInfo) {
+        self.step_inner(waypoints, speed, None)
+    }
+
+    /// [`Self::step`] with the desired speed forced to `desired` m/s whatever the
+    /// waypoints' spacing (Transfuser 2022's creep: a model that stands still
+    /// predicts waypoints bunched at the ego, whose spacing asks for no speed); the
+    /// aim, and so the steering, still comes from the waypoints.
+    pub fn step_forced(
+        &mut self,
+        waypoints: &[Point2],
+        speed: MetersPerSecond,
+        desired: MetersPerSecond,
+    ) -> Control {
+        self.step_inner(waypoints, speed, Some(desired.0)).0
+    }
+
+    fn step_inner(
+        &mut self,
+        waypoints: &[Point2],
+        speed: MetersPerSecond,
+        forced_desired: Option<f64>,
+    ) -> (Control, ControlInfo) {
         let c = &self.config;
         let v = speed.0;
         let usable = waypoints.len() >= 2
@@ -213,7 +235,7 @@ impl WaypointController {
         let (w0, w1) = (waypoints[0], waypoints[1]);
         let aim = nalgebra::center(&w0, &w1);
 
-        let desired_speed = (w1 - w0).norm() * c.waypoint_rate_hz;
+        let desired_speed = forced_desired.unwrap_or((w1 - w0).norm() * c.waypoint_rate_hz);
         // Short-circuits before the division when the desired speed is (near) zero.
         let brake = desired_speed < c.brake_speed || v / desired_speed > c.brake_ratio;
         let delta = (desired_speed - v).clamp(0.0, c.clip_delta);
