@@ -1,4 +1,5 @@
-# tat-sumo in a container: the release binary, SUMO 1.28 from PyPI, the towns and routes.
+# tat-sumo in a container: the release binary, SUMO 1.28 from PyPI, the towns, routes and
+# the shipped models (TAT-CT, the default agent, and the GRU baseline).
 # The steps are the README's set-up (scripts/setup.sh) and build, so an image built here
 # runs what a checkout runs. Build from the repository root:
 #   docker build -f docker/Dockerfile -t tat-sumo .
@@ -18,6 +19,7 @@ COPY scripts scripts
 RUN scripts/setup.sh
 COPY sumo-nets sumo-nets
 COPY routes routes
+COPY models models
 COPY benches benches
 COPY Cargo.toml Cargo.toml
 COPY --from=build /src/target/release/tat-sumo /usr/local/bin/tat-sumo

@@ -246,6 +246,8 @@ fn run_record_writes_pictures_and_a_gif() {
     let r = tat_sumo()
         .args([
             "run",
+            "--agent",
+            "expert",
             "--net",
             "town02",
             "--route",

@@ -19,9 +19,10 @@ use std::sync::{Arc, Mutex};
 /// Arguments shared by `run` and `eval`.
 #[derive(Debug, Args)]
 pub struct DriveArgs {
-    /// The agent: `expert` (privileged rule-based driver), or a trained model:
-    /// `tat` (`models/tat-ct`), `tat-ct`, `tat-rt`, `tet`, `gru`, `cilrs`.
-    #[arg(long, default_value = "expert")]
+    /// The agent: a trained model — `tat` (the shipped TAT-CT, `models/tat-ct`),
+    /// `tat-ct`, `tat-rt`, `tet`, `gru` (the shipped GRU baseline, `models/gru`),
+    /// `cilrs` — or `expert` (the privileged rule-based driver).
+    #[arg(long, default_value = "tat")]
     pub agent: String,
     /// The model directory of a neural agent (default: `models/<agent>`).
     #[arg(long)]
