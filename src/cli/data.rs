@@ -95,12 +95,6 @@ fn net_entry(path: &Path) -> String {
 }
 
 pub fn collect(args: CollectArgs) -> anyhow::Result<ExitCode> {
-    if args.drive.agent != "expert" {
-        bail!(
-            "--agent {}: collect drives the privileged expert (--agent expert)",
-            args.drive.agent
-        );
-    }
     let wall = Instant::now();
     std::fs::create_dir_all(&args.out)
         .with_context(|| format!("creating {}", args.out.display()))?;

@@ -16,9 +16,9 @@ use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use std::sync::{Arc, Mutex};
 
-/// Arguments shared by `run` and `eval`.
+/// The agent of `run` and `eval`.
 #[derive(Debug, Args)]
-pub struct DriveArgs {
+pub struct AgentArgs {
     /// The agent: a trained model — `tat` (the shipped TAT-CT, `models/tat-ct`),
     /// `tat-ct`, `tat-rt`, `tet`, `gru` (the shipped GRU baseline, `models/gru`),
     /// `cilrs` — or `expert` (the privileged rule-based driver).
@@ -32,6 +32,17 @@ pub struct DriveArgs {
     /// ahead); TAT.md's PID alone.
     #[arg(long)]
     pub no_creep: bool,
+}
+
+impl AgentArgs {
+    fn spec(&self) -> AgentSpec {
+        AgentSpec::new(&self.agent, self.model.as_deref(), self.no_creep)
+    }
+}
+
+/// Arguments shared by `run`, `eval` and `collect`: the episode, not the agent.
+#[derive(Debug, Args)]
+pub struct DriveArgs {
     /// Seed of SUMO and of the background traffic.
     #[arg(long, default_value_t = 0)]
     pub seed: u64,
@@ -81,6 +92,8 @@ pub struct RunArgs {
     #[arg(long, default_value_t = 256, value_name = "PX")]
     pub record_gif_height: u32,
     #[command(flatten)]
+    pub agent: AgentArgs,
+    #[command(flatten)]
     pub drive: DriveArgs,
 }
 
@@ -107,6 +120,8 @@ pub struct EvalArgs {
     #[arg(long)]
     pub out: PathBuf,
     #[command(flatten)]
+    pub agent: AgentArgs,
+    #[command(flatten)]
     pub drive: DriveArgs,
 }
 
@@ -123,12 +138,6 @@ pub struct MergeArgs {
 const NEURAL_AGENTS: [&str; 6] = ["tat", "tat-ct", "tat-rt", "tet", "gru", "cilrs"];
 /// Ticks between forward passes of a neural agent (Transfuser's agent: every second).
 const MODEL_EVERY_TICKS: u64 = 2;
-
-impl DriveArgs {
-    fn agent_spec(&self) -> AgentSpec {
-        AgentSpec::new(&self.agent, self.model.as_deref(), self.no_creep)
-    }
-}
 
 /// Which agent drives: its name, the model directory of a neural agent (default
 /// `models/<name>`), and whether a neural agent gets the creep controller.
@@ -300,7 +309,7 @@ pub fn run(args: RunArgs) -> anyhow::Result<ExitCode> {
     let out = args.out.clone().unwrap_or_else(|| {
         PathBuf::from("out").join(format!("run-{}-{route_id}", super::net::town_of(&net_path)))
     });
-    let make = args.drive.agent_spec().factory()?;
+    let make = args.agent.spec().factory()?;
     let mut cfg = batch_config(&args.drive, routes, net_path, &net, out.clone(), args.gui);
     cfg.only = vec![route_id];
     cfg.episode.progress_every_s = Some(10.0);
@@ -309,7 +318,7 @@ pub fn run(args: RunArgs) -> anyhow::Result<ExitCode> {
         "driving route {} of {} with the {} agent ...",
         cfg.only[0],
         routes_path.display(),
-        args.drive.agent
+        args.agent.agent
     );
     if args.record.is_some() {
         eprintln!(
@@ -365,7 +374,7 @@ pub fn run(args: RunArgs) -> anyhow::Result<ExitCode> {
 pub fn eval(args: EvalArgs) -> anyhow::Result<ExitCode> {
     let (net_path, net, _) = super::routes::load(&args.routes, args.net.as_deref(), false)?;
     let routes = read_routes(&args.routes, &net, args.drive.carla_coords)?;
-    let make = args.drive.agent_spec().factory()?;
+    let make = args.agent.spec().factory()?;
     let mut cfg = batch_config(&args.drive, routes, net_path, &net, args.out.clone(), false);
     cfg.jobs = args.jobs.max(1);
     cfg.resume = args.resume;
