@@ -174,11 +174,21 @@ impl Sumo {
         };
         let stream = sumo.wait_for_port(cfg.start_timeout).await?;
         let mut client = Client::from_stream(stream, cfg.client.clone())?;
-        client
-            .version()
-            .await
-            .map_err(|e| sumo.launch_error(format!("getVersion failed: {e}")))?;
+        if let Err(e) = client.version().await {
+            // SUMO accepts the connection before it reads the net, so a bad input
+            // closes the connection here: wait for its exit and its last words.
+            let _ = tokio::time::timeout(Duration::from_secs(2), sumo.child.wait()).await;
+            sumo.collect_last_words().await;
+            return Err(sumo.launch_error(format!("getVersion failed: {e}")));
+        }
         Ok((sumo, client))
+    }
+
+    /// Let the drain tasks catch what SUMO printed before it exited.
+    async fn collect_last_words(&mut self) {
+        for d in self.drains.drain(..) {
+            let _ = tokio::time::timeout(Duration::from_secs(2), d).await;
+        }
     }
 
     async fn wait_for_port(
@@ -188,10 +198,7 @@ impl Sumo {
         let deadline = Instant::now() + timeout;
         loop {
             if let Some(status) = self.child.try_wait()? {
-                // Let the drain tasks catch SUMO's last words.
-                for d in self.drains.drain(..) {
-                    let _ = tokio::time::timeout(Duration::from_secs(2), d).await;
-                }
+                self.collect_last_words().await;
                 return Err(
                     self.launch_error(format!("sumo exited with {status} before opening its port"))
                 );
