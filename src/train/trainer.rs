@@ -482,7 +482,8 @@ fn write_metrics(out: &Path, rows: &[EpochRow]) -> Result<(), TrainError> {
         String::from("epoch,lr,train_loss,val_loss,val_ade,val_fde,train_samples_per_s,seconds\n");
     for r in rows {
         csv.push_str(&format!(
-            "{},{},{:.6},{:.6},{:.6},{:.6},{:.3},{:.1}\n",
+            // lr in scientific notation: 1e-4 × 0.1² is 1.0000000000000002e-6 in full.
+            "{},{:.3e},{:.6},{:.6},{:.6},{:.6},{:.3},{:.1}\n",
             r.epoch,
             r.lr,
             r.train_loss,
