@@ -163,7 +163,7 @@ pub fn layer_norm(x: &Tensor, weight: &Tensor, bias: &Tensor, eps: f32) -> Resul
 mod tests {
     use candle_core::{Device, Var};
 
-    use super::super::test_util::rel_diff;
+    use super::super::test_util::{rel_diff, weighted_grads};
     use super::*;
 
     #[test]
@@ -179,19 +179,7 @@ mod tests {
                 candle_nn::ops::layer_norm_slow(x.as_tensor(), w.as_tensor(), b.as_tensor(), 1e-5)
                     .unwrap();
             assert!(rel_diff(&ours, &theirs) < 1e-5, "{shape:?}: values");
-            let wts = Tensor::rand(-1f32, 1f32, shape, &dev).unwrap();
-            let go = (ours * &wts)
-                .unwrap()
-                .sum_all()
-                .unwrap()
-                .backward()
-                .unwrap();
-            let gt = (theirs * &wts)
-                .unwrap()
-                .sum_all()
-                .unwrap()
-                .backward()
-                .unwrap();
+            let (go, gt) = weighted_grads(&ours, &theirs);
             for (name, v) in [("x", &x), ("weight", &w), ("bias", &b)] {
                 let (a, e) = (
                     go.get(v.as_tensor()).unwrap(),

@@ -93,6 +93,21 @@ fn threads() -> usize {
 pub(crate) mod test_util {
     use candle_core::Tensor;
 
+    /// The gradients of Σ ours·w and Σ theirs·w for one random weighting w of the
+    /// outputs: a backward pass of ours to compare with candle's for the same output
+    /// gradient.
+    pub(crate) fn weighted_grads(
+        ours: &Tensor,
+        theirs: &Tensor,
+    ) -> (
+        candle_core::backprop::GradStore,
+        candle_core::backprop::GradStore,
+    ) {
+        let wts = Tensor::rand(-1f32, 1f32, ours.shape(), ours.device()).unwrap();
+        let grads = |t: &Tensor| (t * &wts).unwrap().sum_all().unwrap().backward().unwrap();
+        (grads(ours), grads(theirs))
+    }
+
     /// The largest absolute difference, relative to the larger magnitude (at least 1).
     pub(crate) fn rel_diff(a: &Tensor, b: &Tensor) -> f32 {
         assert_eq!(a.dims(), b.dims());

@@ -369,7 +369,7 @@ mod tests {
     use candle_core::{Device, Var};
     use candle_nn::{BatchNorm, ModuleT};
 
-    use super::super::test_util::rel_diff;
+    use super::super::test_util::{rel_diff, weighted_grads};
     use super::*;
 
     #[test]
@@ -404,19 +404,7 @@ mod tests {
             let mean = Tensor::new(stats.mean.as_slice(), &dev).unwrap();
             let rm = (bn.running_mean() * 10.0).unwrap();
             assert!(rel_diff(&mean, &rm) < 1e-5, "{shape:?}: mean");
-            let wts = Tensor::rand(-1f32, 1f32, shape, &dev).unwrap();
-            let go = (ours * &wts)
-                .unwrap()
-                .sum_all()
-                .unwrap()
-                .backward()
-                .unwrap();
-            let gt = (theirs * &wts)
-                .unwrap()
-                .sum_all()
-                .unwrap()
-                .backward()
-                .unwrap();
+            let (go, gt) = weighted_grads(&ours, &theirs);
             for (name, v) in [("x", &x), ("weight", &w), ("bias", &b)] {
                 let a = go.get(v.as_tensor()).unwrap();
                 let e = gt.get(v.as_tensor()).unwrap();
@@ -433,19 +421,7 @@ mod tests {
         let ours = add_relu(a.as_tensor(), b.as_tensor()).unwrap();
         let theirs = (a.as_tensor() + b.as_tensor()).unwrap().relu().unwrap();
         assert_eq!(rel_diff(&ours, &theirs), 0.0);
-        let wts = Tensor::rand(-1f32, 1f32, (2, 3, 4, 5), &dev).unwrap();
-        let go = (ours * &wts)
-            .unwrap()
-            .sum_all()
-            .unwrap()
-            .backward()
-            .unwrap();
-        let gt = (theirs * &wts)
-            .unwrap()
-            .sum_all()
-            .unwrap()
-            .backward()
-            .unwrap();
+        let (go, gt) = weighted_grads(&ours, &theirs);
         for v in [&a, &b] {
             assert_eq!(
                 rel_diff(

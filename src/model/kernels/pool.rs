@@ -211,7 +211,7 @@ fn composite(xs: &Tensor) -> Result<Tensor> {
 mod tests {
     use candle_core::{Device, Var};
 
-    use super::super::test_util::rel_diff;
+    use super::super::test_util::{rel_diff, weighted_grads};
     use super::*;
 
     #[test]
@@ -246,19 +246,7 @@ mod tests {
             let ours = max_pool_3x3_s2_p1_nonneg(pos.as_tensor()).unwrap();
             let theirs = composite(pos.as_tensor()).unwrap();
             assert_eq!(rel_diff(&ours, &theirs), 0.0, "{h}×{w}: composite");
-            let wts = Tensor::rand(-1f32, 1f32, ours.shape(), &dev).unwrap();
-            let go = (ours * &wts)
-                .unwrap()
-                .sum_all()
-                .unwrap()
-                .backward()
-                .unwrap();
-            let gt = (theirs * &wts)
-                .unwrap()
-                .sum_all()
-                .unwrap()
-                .backward()
-                .unwrap();
+            let (go, gt) = weighted_grads(&ours, &theirs);
             let (a, e) = (
                 go.get(pos.as_tensor()).unwrap(),
                 gt.get(pos.as_tensor()).unwrap(),

@@ -100,7 +100,7 @@ pub fn softmax_last(x: &Tensor) -> Result<Tensor> {
 mod tests {
     use candle_core::{Device, Var};
 
-    use super::super::test_util::rel_diff;
+    use super::super::test_util::{rel_diff, weighted_grads};
     use super::*;
 
     #[test]
@@ -121,19 +121,7 @@ mod tests {
             let ours = softmax_last(&xm).unwrap();
             let theirs = candle_nn::ops::softmax(&xm, D::Minus1).unwrap();
             assert!(rel_diff(&ours, &theirs) < 1e-6, "{shape:?}: values");
-            let wts = Tensor::rand(-1f32, 1f32, shape, &dev).unwrap();
-            let go = (ours * &wts)
-                .unwrap()
-                .sum_all()
-                .unwrap()
-                .backward()
-                .unwrap();
-            let gt = (theirs * &wts)
-                .unwrap()
-                .sum_all()
-                .unwrap()
-                .backward()
-                .unwrap();
+            let (go, gt) = weighted_grads(&ours, &theirs);
             let (a, e) = (
                 go.get(x.as_tensor()).unwrap(),
                 gt.get(x.as_tensor()).unwrap(),
