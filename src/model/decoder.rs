@@ -37,11 +37,13 @@
 //! `head.layers.{0, 1, 2}` (DETR's MLP).
 
 use candle_core::{Device, Module, Result, Tensor};
-use candle_nn::{Init, Linear, VarBuilder};
+use candle_nn::{Init, VarBuilder};
 
 use super::config::{DecoderKind, MemoryPe, ModelConfig};
+use super::kernels::add_rows;
 use super::layers::{
-    linear, linear_default, Act, Dropout, LayerNorm, Mlp, MlpNames, MultiHeadAttention, SharedRng,
+    linear, linear_default, Act, Dropout, LayerNorm, Linear, Mlp, MlpNames, MultiHeadAttention,
+    SharedRng,
 };
 
 /// Which TAT variant a [`TatDecoder`] is.
@@ -161,7 +163,7 @@ impl TatLayer {
         target: Option<&TargetToken>,
     ) -> Result<(Tensor, Tensor, Tensor)> {
         let e = match pos {
-            Some(p) => xs.broadcast_add(p)?,
+            Some(p) => add_rows(xs, p)?,
             None => xs.clone(),
         };
         match target {
@@ -352,7 +354,7 @@ impl TatDecoder {
         train: bool,
     ) -> Result<(Tensor, Vec<Tensor>)> {
         let memory = match &self.memory_pe {
-            Some(pe) => memory.broadcast_add(pe)?,
+            Some(pe) => add_rows(memory, pe)?,
             None => memory.clone(),
         };
         // [B, 2] → [B, 1, d]

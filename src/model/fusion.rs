@@ -15,10 +15,10 @@
 //! proj}, mlp.{0, 2}}, ln_f}`.
 
 use candle_core::{Module, Result, Tensor};
-use candle_nn::{Init, Linear, VarBuilder};
+use candle_nn::{Init, VarBuilder};
 
 use super::config::ModelConfig;
-use super::layers::{attend, linear_gpt, Dropout, LayerNorm, SharedRng};
+use super::layers::{attend, linear_gpt, Dropout, LayerNorm, Linear, SharedRng};
 use super::resnet::ResNet;
 
 /// Transfuser's `SelfAttention`: separate key, query, value projections and `proj`.
@@ -132,7 +132,7 @@ impl Gpt {
         let xs = Tensor::cat(&[tokens(image)?, tokens(lidar)?], 1)?;
         let xs = self
             .drop
-            .forward(&xs.broadcast_add(&self.pos_emb)?, train)?;
+            .forward(&super::kernels::add_rows(&xs, &self.pos_emb)?, train)?;
         let xs = self
             .blocks
             .iter()

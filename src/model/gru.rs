@@ -11,10 +11,10 @@
 //! layer), `output`.
 
 use candle_core::{Module, Result, Tensor};
-use candle_nn::{Init, Linear, VarBuilder};
+use candle_nn::{Init, VarBuilder};
 
 use super::config::ModelConfig;
-use super::layers::{linear_default, Act, Mlp, MlpNames};
+use super::layers::{linear_default, Act, Linear, Mlp, MlpNames};
 
 /// `nn.GRUCell`: gates in PyTorch's order (reset, update, new).
 #[derive(Clone, Debug)]

@@ -11,7 +11,7 @@
 use std::sync::{Arc, Mutex};
 
 use candle_core::{DType, Device, Module, Result, Shape, Tensor, Var};
-use candle_nn::{Init, Linear, VarBuilder, VarMap};
+use candle_nn::{Init, VarBuilder, VarMap};
 
 use super::config::Activation;
 
@@ -239,6 +239,46 @@ impl Dropout {
         };
         let mask = Tensor::from_vec(mask, xs.shape(), xs.device())?.to_dtype(xs.dtype())?;
         xs * mask
+    }
+}
+
+/// `nn.Linear`: `y = x·Wᵀ + b` over the last axis, `weight [out, in]`, `bias [out]`.
+///
+/// candle-nn's `Linear` adds the bias with `broadcast_add`, whose backward is a slow
+/// strided reduction; ours adds it with [`kernels::add_rows`](super::kernels::add_rows).
+#[derive(Clone, Debug)]
+pub(crate) struct Linear {
+    weight: Tensor,
+    bias: Option<Tensor>,
+}
+
+impl Linear {
+    pub(crate) fn new(weight: Tensor, bias: Option<Tensor>) -> Self {
+        Self { weight, bias }
+    }
+}
+
+impl Module for Linear {
+    fn forward(&self, x: &Tensor) -> Result<Tensor> {
+        let dims = x.dims();
+        let k = dims.last().copied().unwrap_or(1);
+        let w = self.weight.t()?;
+        // One 2-D GEMM over all leading axes (a broadcast weight's gradient would be
+        // summed over them).
+        let y = if dims.len() > 2 {
+            let mut out = dims.to_vec();
+            *out.last_mut().expect("more than two axes") = self.weight.dim(0)?;
+            x.contiguous()?
+                .reshape((x.elem_count() / k.max(1), k))?
+                .matmul(&w)?
+                .reshape(out)?
+        } else {
+            x.matmul(&w)?
+        };
+        match &self.bias {
+            Some(b) => super::kernels::add_rows(&y, b),
+            None => Ok(y),
+        }
     }
 }
 

@@ -122,6 +122,12 @@ impl Geom {
         let hi = (len - d).clamp(0, self.ow as isize) as usize;
         (ph, d, lo.min(hi), hi)
     }
+
+    /// [`Self::col_map`] of every kernel column (the same for every channel and row;
+    /// its divisions were a fiftieth of a training step inside the loops).
+    fn col_maps(&self) -> Vec<(usize, isize, usize, usize)> {
+        (0..self.kw).map(|kx| self.col_map(kx)).collect()
+    }
 }
 
 /// `x [c_in, h, w]` regrouped by column phase into `buf` (stride 1: `x` itself).
@@ -153,14 +159,14 @@ fn im2col(g: &Geom, x: &[f32], scratch: &mut Vec<f32>, col: &mut [f32], ld: usiz
     let n = g.n();
     let (s, p) = (g.stride, g.pad);
     let xp = phased(g, x, scratch);
+    let maps = g.col_maps();
     let mut r = 0;
     for ci in 0..g.c_in {
         let plane = &xp.data[ci * g.h * xp.row..(ci + 1) * g.h * xp.row];
         for ky in 0..g.kh {
-            for kx in 0..g.kw {
+            for &(ph, d, lo, hi) in &maps {
                 let dst = &mut col[r * ld + off..r * ld + off + n];
                 r += 1;
-                let (ph, d, lo, hi) = g.col_map(kx);
                 for oy in 0..g.oh {
                     let out = &mut dst[oy * g.ow..(oy + 1) * g.ow];
                     let iy = (oy * s + ky) as isize - p as isize;
@@ -195,14 +201,14 @@ fn col2im(g: &Geom, dcol: &[f32], ld: usize, off: usize, scratch: &mut Vec<f32>,
     }
     {
         let buf: &mut [f32] = if s == 1 { dx } else { scratch };
+        let maps = g.col_maps();
         let mut r = 0;
         for ci in 0..g.c_in {
             let plane = &mut buf[ci * g.h * row..(ci + 1) * g.h * row];
             for ky in 0..g.kh {
-                for kx in 0..g.kw {
+                for &(ph, d, lo, hi) in &maps {
                     let src = &dcol[r * ld + off..r * ld + off + n];
                     r += 1;
-                    let (ph, d, lo, hi) = g.col_map(kx);
                     if lo >= hi {
                         continue;
                     }
@@ -233,14 +239,15 @@ fn col2im(g: &Geom, dcol: &[f32], ld: usize, off: usize, scratch: &mut Vec<f32>,
     }
 }
 
-/// Row-major `dst [m, n] (+)= lhs [m, k] · rhs [k, n]`, each matrix given by its
-/// pointer and (row, column) strides.
+/// `dst [m, n] (+)= lhs [m, k] · rhs [k, n]`, each operand given by its pointer and
+/// (row, column) strides; `dst` row-major, or column-major if `dst_col_major`.
 #[allow(clippy::too_many_arguments)]
 fn matmul(
     m: usize,
     n: usize,
     k: usize,
     dst: &mut [f32],
+    dst_col_major: bool,
     accumulate: bool,
     lhs: &[f32],
     lhs_strides: (usize, usize),
@@ -263,8 +270,8 @@ fn matmul(
             n,
             k,
             dst.as_mut_ptr(),
-            1,
-            n as isize,
+            if dst_col_major { m as isize } else { 1 },
+            if dst_col_major { 1 } else { n as isize },
             accumulate,
             lhs.as_ptr(),
             lhs_strides.1 as isize,
@@ -331,12 +338,12 @@ impl CustomOp2 for Conv2d {
                         im2col(&g, xs, scratch, col, ld, s * n);
                     }
                     if gs == 1 {
-                        matmul(g.c_out, n, k, y, false, w, (k, 1), col, (n, 1), par);
+                        matmul(g.c_out, n, k, y, false, false, w, (k, 1), col, (n, 1), par);
                         return;
                     }
                     // Y [c_out, gs·N] = W · col, then each sample's columns to its place.
                     tmp.resize(g.c_out * ld, 0.0);
-                    matmul(g.c_out, ld, k, tmp, false, w, (k, 1), col, (ld, 1), par);
+                    matmul(g.c_out, ld, k, tmp, false, false, w, (k, 1), col, (ld, 1), par);
                     for s in 0..gs {
                         for co in 0..g.c_out {
                             y[s * g.y_len() + co * n..s * g.y_len() + (co + 1) * n]
@@ -454,12 +461,15 @@ impl CustomOp3 for Conv2dBackward {
                         }
                         &dyg
                     };
-                    // dW [c_out, K] += dy [c_out, gs·N] · colᵀ [gs·N, K]
+                    // dW [c_out, K] += dy [c_out, gs·N] · colᵀ [gs·N, K], kept
+                    // column-major: the GEMM then packs dy, not the K/c_out times
+                    // larger column matrix (a tenth of a training step packed col).
                     matmul(
                         g.c_out,
                         k,
                         ld,
                         &mut dw,
+                        true,
                         true,
                         dy_g,
                         (ld, 1),
@@ -475,6 +485,7 @@ impl CustomOp3 for Conv2dBackward {
                             ld,
                             g.c_out,
                             &mut dcol,
+                            false,
                             false,
                             w,
                             (1, k),
@@ -493,14 +504,18 @@ impl CustomOp3 for Conv2dBackward {
                 dw
             })
             .collect();
-        let mut out = dx;
-        let mut dw = vec![0f32; g.c_out * k];
+        // The threads' column-major dW [K, c_out] summed, out row-major [c_out, K].
+        let mut dw_t = vec![0f32; g.c_out * k];
         for p in &partials {
-            for (a, b) in dw.iter_mut().zip(p) {
+            for (a, b) in dw_t.iter_mut().zip(p) {
                 *a += *b;
             }
         }
-        out.extend_from_slice(&dw);
+        let mut out = dx;
+        out.reserve(g.c_out * k);
+        for co in 0..g.c_out {
+            out.extend(dw_t.iter().skip(co).step_by(g.c_out));
+        }
         let len = out.len();
         Ok((CpuStorage::F32(out), Shape::from(len)))
     }
