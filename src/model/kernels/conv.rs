@@ -13,6 +13,7 @@
 
 use candle_core::{CpuStorage, CustomOp2, CustomOp3, Layout, Result, Shape, Tensor};
 use gemm::Parallelism;
+use multiversion::multiversion;
 use rayon::prelude::*;
 
 use super::{ours, slice, threads};
@@ -131,6 +132,7 @@ impl Geom {
 }
 
 /// `x [c_in, h, w]` regrouped by column phase into `buf` (stride 1: `x` itself).
+#[multiversion(targets("x86_64+avx512f+avx512bw+avx512dq+avx512vl", "x86_64+avx2+fma"))]
 fn phased<'a>(g: &Geom, x: &'a [f32], buf: &'a mut Vec<f32>) -> Phased<'a> {
     let s = g.stride;
     if s == 1 {
@@ -155,6 +157,7 @@ fn phased<'a>(g: &Geom, x: &'a [f32], buf: &'a mut Vec<f32>) -> Phased<'a> {
 
 /// Columns `off..off + N` of `col [K, ld]`: the column matrix of one sample
 /// `x [c_in, h, w]`.
+#[multiversion(targets("x86_64+avx512f+avx512bw+avx512dq+avx512vl", "x86_64+avx2+fma"))]
 fn im2col(g: &Geom, x: &[f32], scratch: &mut Vec<f32>, col: &mut [f32], ld: usize, off: usize) {
     let n = g.n();
     let (s, p) = (g.stride, g.pad);
@@ -187,6 +190,7 @@ fn im2col(g: &Geom, x: &[f32], scratch: &mut Vec<f32>, col: &mut [f32], ld: usiz
 }
 
 /// `dx [c_in, h, w] += col2im(dcol)`, from columns `off..off + N` of `dcol [K, ld]`.
+#[multiversion(targets("x86_64+avx512f+avx512bw+avx512dq+avx512vl", "x86_64+avx2+fma"))]
 fn col2im(g: &Geom, dcol: &[f32], ld: usize, off: usize, scratch: &mut Vec<f32>, dx: &mut [f32]) {
     let n = g.n();
     let (s, p) = (g.stride, g.pad);
@@ -343,7 +347,19 @@ impl CustomOp2 for Conv2d {
                     }
                     // Y [c_out, gs·N] = W · col, then each sample's columns to its place.
                     tmp.resize(g.c_out * ld, 0.0);
-                    matmul(g.c_out, ld, k, tmp, false, false, w, (k, 1), col, (ld, 1), par);
+                    matmul(
+                        g.c_out,
+                        ld,
+                        k,
+                        tmp,
+                        false,
+                        false,
+                        w,
+                        (k, 1),
+                        col,
+                        (ld, 1),
+                        par,
+                    );
                     for s in 0..gs {
                         for co in 0..g.c_out {
                             y[s * g.y_len() + co * n..s * g.y_len() + (co + 1) * n]

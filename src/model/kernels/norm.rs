@@ -9,6 +9,7 @@
 use std::sync::{Arc, Mutex};
 
 use candle_core::{CpuStorage, CustomOp2, CustomOp3, Layout, Result, Shape, Tensor};
+use multiversion::multiversion;
 use rayon::prelude::*;
 
 use super::{min_items, ours, slice};
@@ -23,6 +24,7 @@ pub struct BatchStats {
 }
 
 /// Σ f(v) over a slice, in 8 f32 lanes (so that it vectorises), as f64.
+#[multiversion(targets("x86_64+avx512f+avx512bw+avx512dq+avx512vl", "x86_64+avx2+fma"))]
 fn lane_sum(v: &[f32], f: impl Fn(f32) -> f32) -> f64 {
     let mut acc = [0f32; 8];
     let chunks = v.chunks_exact(8);
@@ -37,6 +39,7 @@ fn lane_sum(v: &[f32], f: impl Fn(f32) -> f32) -> f64 {
 }
 
 /// (Σ g, Σ g·x) over a plane, `g = dy` masked where the ReLU'd output is 0.
+#[multiversion(targets("x86_64+avx512f+avx512bw+avx512dq+avx512vl", "x86_64+avx2+fma"))]
 fn masked_sums(x: &[f32], y: &[f32], dy: &[f32], relu: bool) -> (f64, f64) {
     let (mut sg, mut sgx) = ([0f32; 8], [0f32; 8]);
     let n = x.len() / 8 * 8;
@@ -59,6 +62,32 @@ fn masked_sums(x: &[f32], y: &[f32], dy: &[f32], relu: bool) -> (f64, f64) {
     }
     let sum = |a: [f32; 8]| a.iter().map(|&v| v as f64).sum::<f64>();
     (sum(sg) + tg, sum(sgx) + tgx)
+}
+
+/// `y = x·scale + shift` over a plane, ReLU'd if `relu`.
+#[multiversion(targets("x86_64+avx512f+avx512bw+avx512dq+avx512vl", "x86_64+avx2+fma"))]
+fn normalize(y: &mut [f32], x: &[f32], scale: f32, shift: f32, relu: bool) {
+    if relu {
+        for (o, &v) in y.iter_mut().zip(x) {
+            *o = (v * scale + shift).max(0.0);
+        }
+    } else {
+        for (o, &v) in y.iter_mut().zip(x) {
+            *o = v * scale + shift;
+        }
+    }
+}
+
+/// A plane's input gradient from its `(x, y, dy)`:
+/// `dx = k·(g − mean(g) − x̂·mean(g·x̂))`, `x̂ = (x − μ)·σ⁻¹`, `g` = `dy` through
+/// the ReLU's mask; `c = [k, mean(g), μ, σ⁻¹, mean(g·x̂)]`.
+#[multiversion(targets("x86_64+avx512f+avx512bw+avx512dq+avx512vl", "x86_64+avx2+fma"))]
+fn input_grad(dx: &mut [f32], (x, y, dy): (&[f32], &[f32], &[f32]), relu: bool, c: [f32; 5]) {
+    let [k, mg, mu, is, mgx] = c;
+    for (((o, &xv), &yv), &gv) in dx.iter_mut().zip(x).zip(y).zip(dy) {
+        let g = if relu && yv <= 0.0 { 0.0 } else { gv };
+        *o = k * (g - mg - (xv - mu) * is * mgx);
+    }
 }
 
 /// `(x, weight, bias) → y = γ·(x − μ)/σ + β`, ReLU'd if `relu`. Keeps the statistics
@@ -127,16 +156,7 @@ impl CustomOp3 for BatchNormTrain {
             .for_each(|(i, (y, x))| {
                 let ch = i % c;
                 let scale = gamma[ch] * inv_std[ch];
-                let shift = beta[ch] - mean[ch] * scale;
-                if self.relu {
-                    for (o, &v) in y.iter_mut().zip(x) {
-                        *o = (v * scale + shift).max(0.0);
-                    }
-                } else {
-                    for (o, &v) in y.iter_mut().zip(x) {
-                        *o = v * scale + shift;
-                    }
-                }
+                normalize(y, x, scale, beta[ch] - mean[ch] * scale, self.relu);
             });
         let mut stats = self
             .stats
@@ -234,12 +254,8 @@ impl CustomOp3 for BatchNormBackward {
                 let mg = (sum_g[ch] / m) as f32;
                 let mgx = (sum_gx[ch] / m) as f32;
                 let r = p * hw..(p + 1) * hw;
-                // dx = k·(g − mean(g) − x̂·mean(g·x̂)), x̂ = (x − μ)·σ⁻¹
-                let (xs, ys, gs) = (&x[r.clone()], &y[r.clone()], &dy[r]);
-                for (((o, &xv), &yv), &gv) in dx.iter_mut().zip(xs).zip(ys).zip(gs) {
-                    let g = if relu && yv <= 0.0 { 0.0 } else { gv };
-                    *o = k * (g - mg - (xv - mu) * is * mgx);
-                }
+                let planes = (&x[r.clone()], &y[r.clone()], &dy[r]);
+                input_grad(dx, planes, relu, [k, mg, mu, is, mgx]);
             });
         for ch in 0..c {
             out[x.len() + ch] = sum_gx[ch] as f32;
@@ -305,11 +321,7 @@ impl CustomOp2 for AddRelu {
         y.par_chunks_mut(CHUNK)
             .zip(a.par_chunks(CHUNK).zip(b.par_chunks(CHUNK)))
             .with_min_len(min_items(CHUNK))
-            .for_each(|(y, (a, b))| {
-                for ((o, &u), &v) in y.iter_mut().zip(a).zip(b) {
-                    *o = (u + v).max(0.0);
-                }
-            });
+            .for_each(|(y, (a, b))| add_relu_into(y, a, b));
         Ok((CpuStorage::F32(y), l1.shape().clone()))
     }
 
@@ -322,6 +334,22 @@ impl CustomOp2 for AddRelu {
     ) -> Result<(Option<Tensor>, Option<Tensor>)> {
         let g = dy.contiguous()?.apply_op2_no_bwd(y, &ReluMask)?;
         Ok((Some(g.clone()), Some(g)))
+    }
+}
+
+/// `y = relu(a + b)`.
+#[multiversion(targets("x86_64+avx512f+avx512bw+avx512dq+avx512vl", "x86_64+avx2+fma"))]
+fn add_relu_into(y: &mut [f32], a: &[f32], b: &[f32]) {
+    for ((o, &u), &v) in y.iter_mut().zip(a).zip(b) {
+        *o = (u + v).max(0.0);
+    }
+}
+
+/// `o = g where y > 0, else 0`.
+#[multiversion(targets("x86_64+avx512f+avx512bw+avx512dq+avx512vl", "x86_64+avx2+fma"))]
+fn relu_mask_into(o: &mut [f32], g: &[f32], y: &[f32]) {
+    for ((o, &g), &y) in o.iter_mut().zip(g).zip(y) {
+        *o = if y > 0.0 { g } else { 0.0 };
     }
 }
 
@@ -347,11 +375,7 @@ impl CustomOp2 for ReluMask {
         out.par_chunks_mut(CHUNK)
             .zip(g.par_chunks(CHUNK).zip(y.par_chunks(CHUNK)))
             .with_min_len(min_items(CHUNK))
-            .for_each(|(o, (g, y))| {
-                for ((o, &g), &y) in o.iter_mut().zip(g).zip(y) {
-                    *o = if y > 0.0 { g } else { 0.0 };
-                }
-            });
+            .for_each(|(o, (g, y))| relu_mask_into(o, g, y));
         Ok((CpuStorage::F32(out), l1.shape().clone()))
     }
 }

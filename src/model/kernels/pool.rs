@@ -8,6 +8,7 @@
 use std::sync::{Arc, Mutex};
 
 use candle_core::{CpuStorage, CustomOp1, CustomOp2, Layout, Result, Shape, Tensor};
+use multiversion::multiversion;
 use rayon::prelude::*;
 
 use super::{ours, slice};
@@ -26,6 +27,7 @@ fn plane_dims(l: &Layout) -> Result<(usize, usize, usize)> {
 /// into even and odd columns first, so that each of a window's nine candidates is a
 /// contiguous row slice across the outputs and the compare-select loops vectorise
 /// (a window at a time, with its bounds checks, was 3× slower).
+#[multiversion(targets("x86_64+avx512f+avx512bw+avx512dq+avx512vl", "x86_64+avx2+fma"))]
 fn pool_plane(x: &[f32], h: usize, w: usize, pad: &mut Vec<f32>, y: &mut [f32], arg: &mut [u32]) {
     let (oh, ow) = (out_size(h), out_size(w));
     // Padded rows 0..2·oh + 1 (row r holds input row r − 1), columns split:
