@@ -11,6 +11,8 @@
 //! its GEMMs multi-threaded instead. Where a sample's matrices are thin (the deep
 //! stages) several samples' columns go side by side into one GEMM.
 
+use std::cell::RefCell;
+
 use candle_core::{CpuStorage, CustomOp2, CustomOp3, Layout, Result, Shape, Tensor};
 use gemm::Parallelism;
 use multiversion::multiversion;
@@ -144,7 +146,7 @@ fn phased<'a>(g: &Geom, x: &'a [f32], buf: &'a mut Vec<f32>) -> Phased<'a> {
     }
     let wp = g.wp();
     let row = s * wp;
-    buf.resize(g.c_in * g.h * row, 0.0);
+    let buf = at_least(buf, g.c_in * g.h * row);
     for (src, dst) in x.chunks_exact(g.w).zip(buf.chunks_exact_mut(row)) {
         for ph in 0..s.min(g.w) {
             for (o, v) in dst[ph * wp..].iter_mut().zip(src[ph..].iter().step_by(s)) {
@@ -304,6 +306,39 @@ fn gemm_par(b: usize) -> Parallelism {
     }
 }
 
+/// A thread's column matrices and GEMM products, kept for the thread's life: fresh
+/// ones per call were zero-filled (megabytes a convolution, a twentieth of a
+/// training step) only to be overwritten.
+#[derive(Default)]
+struct Buffers {
+    col: Vec<f32>,
+    tmp: Vec<f32>,
+    dyg: Vec<f32>,
+    scratch: Vec<f32>,
+}
+
+thread_local! {
+    static BUFFERS: RefCell<Buffers> = RefCell::default();
+}
+
+/// Runs `f` with this thread's buffers, or fresh ones where they are lent already
+/// (a multi-threaded GEMM's thread may run another convolution's task meanwhile).
+fn with_buffers<R>(f: impl FnOnce(&mut Buffers) -> R) -> R {
+    BUFFERS.with(|b| match b.try_borrow_mut() {
+        Ok(mut b) => f(&mut b),
+        Err(_) => f(&mut Buffers::default()),
+    })
+}
+
+/// The first `len` elements of `v`, which grows (never shrinks) to hold them; their
+/// old values are left for the caller to overwrite.
+fn at_least(v: &mut Vec<f32>, len: usize) -> &mut [f32] {
+    if v.len() < len {
+        v.resize(len, 0.0);
+    }
+    &mut v[..len]
+}
+
 /// The forward op: `(x, kernel) → y`.
 struct Conv2d {
     stride: usize,
@@ -331,12 +366,14 @@ impl CustomOp2 for Conv2d {
         let group = g.group();
         y.par_chunks_mut((group * g.y_len()).max(1))
             .zip(x.par_chunks((group * g.x_len()).max(1)))
-            .for_each_init(
-                || (Vec::new(), Vec::new(), Vec::new()),
-                |(col, tmp, scratch): &mut (Vec<f32>, Vec<f32>, Vec<f32>), (y, x)| {
+            .for_each(|(y, x)| {
+                with_buffers(|bufs| {
+                    let Buffers {
+                        col, tmp, scratch, ..
+                    } = bufs;
                     let gs = x.len() / g.x_len().max(1);
                     let ld = gs * n;
-                    col.resize(k * ld, 0.0);
+                    let col = at_least(col, k * ld);
                     for s in 0..gs {
                         let xs = &x[s * g.x_len()..(s + 1) * g.x_len()];
                         im2col(&g, xs, scratch, col, ld, s * n);
@@ -346,7 +383,7 @@ impl CustomOp2 for Conv2d {
                         return;
                     }
                     // Y [c_out, gs·N] = W · col, then each sample's columns to its place.
-                    tmp.resize(g.c_out * ld, 0.0);
+                    let tmp = at_least(tmp, g.c_out * ld);
                     matmul(
                         g.c_out,
                         ld,
@@ -366,8 +403,8 @@ impl CustomOp2 for Conv2d {
                                 .copy_from_slice(&tmp[co * ld + s * n..co * ld + (s + 1) * n]);
                         }
                     }
-                },
-            );
+                })
+            });
         Ok((CpuStorage::F32(y), Shape::from((g.b, g.c_out, g.oh, g.ow))))
     }
 
@@ -449,75 +486,81 @@ impl CustomOp3 for Conv2dBackward {
             .into_par_iter()
             .enumerate()
             .map(|(c, dx_part)| {
-                let mut dw = vec![0f32; g.c_out * k];
-                let (mut col, mut dcol, mut dyg) = (Vec::new(), Vec::new(), Vec::new());
-                let mut scratch = Vec::new();
-                let end = ((c + 1) * per).min(g.b);
-                let mut b0 = c * per;
-                while b0 < end {
-                    let gs = group.min(end - b0);
-                    let ld = gs * n;
-                    col.resize(k * ld, 0.0);
-                    for s in 0..gs {
-                        let b = b0 + s;
-                        let xs = &x[b * g.x_len()..(b + 1) * g.x_len()];
-                        im2col(&g, xs, &mut scratch, &mut col, ld, s * n);
-                    }
-                    // dy of the group as one [c_out, gs·N] matrix.
-                    let dy_g: &[f32] = if gs == 1 {
-                        &dy[b0 * g.y_len()..(b0 + 1) * g.y_len()]
-                    } else {
-                        dyg.resize(g.c_out * ld, 0.0);
+                with_buffers(|bufs| {
+                    let Buffers {
+                        col,
+                        tmp: dcol,
+                        dyg,
+                        scratch,
+                    } = bufs;
+                    let mut dw = vec![0f32; g.c_out * k];
+                    let end = ((c + 1) * per).min(g.b);
+                    let mut b0 = c * per;
+                    while b0 < end {
+                        let gs = group.min(end - b0);
+                        let ld = gs * n;
+                        let col = at_least(col, k * ld);
                         for s in 0..gs {
-                            let src = &dy[(b0 + s) * g.y_len()..(b0 + s + 1) * g.y_len()];
-                            for co in 0..g.c_out {
-                                dyg[co * ld + s * n..co * ld + (s + 1) * n]
-                                    .copy_from_slice(&src[co * n..(co + 1) * n]);
-                            }
+                            let b = b0 + s;
+                            let xs = &x[b * g.x_len()..(b + 1) * g.x_len()];
+                            im2col(&g, xs, scratch, col, ld, s * n);
                         }
-                        &dyg
-                    };
-                    // dW [c_out, K] += dy [c_out, gs·N] · colᵀ [gs·N, K], kept
-                    // column-major: the GEMM then packs dy, not the K/c_out times
-                    // larger column matrix (a tenth of a training step packed col).
-                    matmul(
-                        g.c_out,
-                        k,
-                        ld,
-                        &mut dw,
-                        true,
-                        true,
-                        dy_g,
-                        (ld, 1),
-                        &col,
-                        (1, ld),
-                        par,
-                    );
-                    if self.want_dx {
-                        // dcol [K, gs·N] = Wᵀ [K, c_out] · dy [c_out, gs·N]
-                        dcol.resize(k * ld, 0.0);
+                        // dy of the group as one [c_out, gs·N] matrix.
+                        let dy_g: &[f32] = if gs == 1 {
+                            &dy[b0 * g.y_len()..(b0 + 1) * g.y_len()]
+                        } else {
+                            let dyg = at_least(dyg, g.c_out * ld);
+                            for s in 0..gs {
+                                let src = &dy[(b0 + s) * g.y_len()..(b0 + s + 1) * g.y_len()];
+                                for co in 0..g.c_out {
+                                    dyg[co * ld + s * n..co * ld + (s + 1) * n]
+                                        .copy_from_slice(&src[co * n..(co + 1) * n]);
+                                }
+                            }
+                            dyg
+                        };
+                        // dW [c_out, K] += dy [c_out, gs·N] · colᵀ [gs·N, K], kept
+                        // column-major: the GEMM then packs dy, not the K/c_out times
+                        // larger column matrix (a tenth of a training step packed col).
                         matmul(
+                            g.c_out,
                             k,
                             ld,
-                            g.c_out,
-                            &mut dcol,
-                            false,
-                            false,
-                            w,
-                            (1, k),
+                            &mut dw,
+                            true,
+                            true,
                             dy_g,
                             (ld, 1),
+                            col,
+                            (1, ld),
                             par,
                         );
-                        for s in 0..gs {
-                            let local = b0 + s - c * per;
-                            let dxb = &mut dx_part[local * g.x_len()..(local + 1) * g.x_len()];
-                            col2im(&g, &dcol, ld, s * n, &mut scratch, dxb);
+                        if self.want_dx {
+                            // dcol [K, gs·N] = Wᵀ [K, c_out] · dy [c_out, gs·N]
+                            let dcol = at_least(dcol, k * ld);
+                            matmul(
+                                k,
+                                ld,
+                                g.c_out,
+                                dcol,
+                                false,
+                                false,
+                                w,
+                                (1, k),
+                                dy_g,
+                                (ld, 1),
+                                par,
+                            );
+                            for s in 0..gs {
+                                let local = b0 + s - c * per;
+                                let dxb = &mut dx_part[local * g.x_len()..(local + 1) * g.x_len()];
+                                col2im(&g, dcol, ld, s * n, scratch, dxb);
+                            }
                         }
+                        b0 += gs;
                     }
-                    b0 += gs;
-                }
-                dw
+                    dw
+                })
             })
             .collect();
         // The threads' column-major dW [K, c_out] summed, out row-major [c_out, K].
