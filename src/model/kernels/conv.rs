@@ -126,6 +126,20 @@ impl Geom {
         (ph, d, lo.min(hi), hi)
     }
 
+    /// Whether output rows are as long as input rows at stride 1 (a "same"
+    /// convolution): then a kernel tap's rows are one contiguous run in both.
+    fn same_rows(&self) -> bool {
+        self.stride == 1 && self.ow == self.w
+    }
+
+    /// At stride 1, the output rows `y0..y1` whose input row for kernel row `ky`
+    /// is inside the image.
+    fn valid_rows(&self, ky: usize) -> (usize, usize) {
+        let y0 = self.pad.saturating_sub(ky).min(self.oh);
+        let y1 = (self.h + self.pad).saturating_sub(ky).min(self.oh);
+        (y0, y1.max(y0))
+    }
+
     /// [`Self::col_map`] of every kernel column (the same for every channel and row;
     /// its divisions were a fiftieth of a training step inside the loops).
     fn col_maps(&self) -> Vec<(usize, isize, usize, usize)> {
@@ -165,6 +179,7 @@ fn im2col(g: &Geom, x: &[f32], scratch: &mut Vec<f32>, col: &mut [f32], ld: usiz
     let (s, p) = (g.stride, g.pad);
     let xp = phased(g, x, scratch);
     let maps = g.col_maps();
+    let same = g.same_rows();
     let mut r = 0;
     for ci in 0..g.c_in {
         let plane = &xp.data[ci * g.h * xp.row..(ci + 1) * g.h * xp.row];
@@ -172,6 +187,27 @@ fn im2col(g: &Geom, x: &[f32], scratch: &mut Vec<f32>, col: &mut [f32], ld: usiz
             for &(ph, d, lo, hi) in &maps {
                 let dst = &mut col[r * ld + off..r * ld + off + n];
                 r += 1;
+                if same {
+                    let (y0, y1) = g.valid_rows(ky);
+                    let ow = g.ow;
+                    if lo >= hi || y0 >= y1 {
+                        dst.fill(0.0);
+                        continue;
+                    }
+                    dst[..y0 * ow].fill(0.0);
+                    dst[y1 * ow..].fill(0.0);
+                    // One copy across the valid rows; the columns it wraps into
+                    // (outside lo..hi) are zeroed after.
+                    let (a, b) = (y0 * ow + lo, (y1 - 1) * ow + hi);
+                    let s0 = (y0 + ky - p) * g.w + (lo as isize + d) as usize;
+                    dst[a..b].copy_from_slice(&plane[s0..s0 + b - a]);
+                    for oy in y0..y1 {
+                        let row = &mut dst[oy * ow..(oy + 1) * ow];
+                        row[..lo].fill(0.0);
+                        row[hi..].fill(0.0);
+                    }
+                    continue;
+                }
                 for oy in 0..g.oh {
                     let out = &mut dst[oy * g.ow..(oy + 1) * g.ow];
                     let iy = (oy * s + ky) as isize - p as isize;
@@ -193,7 +229,14 @@ fn im2col(g: &Geom, x: &[f32], scratch: &mut Vec<f32>, col: &mut [f32], ld: usiz
 
 /// `dx [c_in, h, w] += col2im(dcol)`, from columns `off..off + N` of `dcol [K, ld]`.
 #[multiversion(targets("x86_64+avx512f+avx512bw+avx512dq+avx512vl", "x86_64+avx2+fma"))]
-fn col2im(g: &Geom, dcol: &[f32], ld: usize, off: usize, scratch: &mut Vec<f32>, dx: &mut [f32]) {
+fn col2im(
+    g: &Geom,
+    dcol: &mut [f32],
+    ld: usize,
+    off: usize,
+    scratch: &mut Vec<f32>,
+    dx: &mut [f32],
+) {
     let n = g.n();
     let (s, p) = (g.stride, g.pad);
     let (row, wp) = if s == 1 {
@@ -208,14 +251,35 @@ fn col2im(g: &Geom, dcol: &[f32], ld: usize, off: usize, scratch: &mut Vec<f32>,
     {
         let buf: &mut [f32] = if s == 1 { dx } else { scratch };
         let maps = g.col_maps();
+        let same = g.same_rows();
         let mut r = 0;
         for ci in 0..g.c_in {
             let plane = &mut buf[ci * g.h * row..(ci + 1) * g.h * row];
             for ky in 0..g.kh {
                 for &(ph, d, lo, hi) in &maps {
-                    let src = &dcol[r * ld + off..r * ld + off + n];
+                    let src = &mut dcol[r * ld + off..r * ld + off + n];
                     r += 1;
                     if lo >= hi {
+                        continue;
+                    }
+                    if same {
+                        let (y0, y1) = g.valid_rows(ky);
+                        if y0 >= y1 {
+                            continue;
+                        }
+                        // The columns outside lo..hi fall outside the image: zeroed,
+                        // so that one sum across the valid rows adds nothing there.
+                        let ow = g.ow;
+                        for oy in y0..y1 {
+                            let row = &mut src[oy * ow..(oy + 1) * ow];
+                            row[..lo].fill(0.0);
+                            row[hi..].fill(0.0);
+                        }
+                        let (a, b) = (y0 * ow + lo, (y1 - 1) * ow + hi);
+                        let d0 = (y0 + ky - p) * g.w + (lo as isize + d) as usize;
+                        for (o, v) in plane[d0..d0 + b - a].iter_mut().zip(&src[a..b]) {
+                            *o += *v;
+                        }
                         continue;
                     }
                     for oy in 0..g.oh {
@@ -616,6 +680,10 @@ mod tests {
             (3, 4, 7, 7, 6, 1, 2, 0),
             (1, 2, 5, 5, 3, 3, 1, 0),
             (2, 2, 5, 5, 2, 3, 3, 2),
+            // "Same" stride-1 convolutions (one copy across rows), one with a kernel
+            // taller than the map.
+            (2, 3, 6, 9, 4, 5, 1, 2),
+            (2, 3, 2, 3, 4, 5, 1, 2),
         ];
         // (candle's own input gradient takes its output padding from the height
         // only, so a strided case whose width rounds differently fails there, not
