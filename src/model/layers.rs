@@ -237,8 +237,7 @@ impl Dropout {
                 .map(|_| if rng.uniform() < keep { scale } else { 0.0 })
                 .collect()
         };
-        let mask = Tensor::from_vec(mask, xs.shape(), xs.device())?.to_dtype(xs.dtype())?;
-        xs * mask
+        super::kernels::mul_mask(xs, mask)
     }
 }
 

@@ -2,7 +2,8 @@
 //! backward passes: convolution (im2col + GEMM, both gradients), training-mode batch
 //! norm (optionally fused with the ReLU after it), the residual add + ReLU, the
 //! stem's 3×3/2 max-pool, the fusion's block mean and upsampled add, layer norm,
-//! softmax, a bias or embedding added over leading axes; and a fused AdamW step.
+//! softmax, a bias or embedding added over leading axes, dropout's mask; and a fused
+//! AdamW step.
 //!
 //! Why: a compact TAT-CT training step (batch 16, 128×128, 2 cores) spent most of its
 //! time in candle 0.11.1's convolutions: its `conv_transpose2d` (the input gradient
@@ -22,6 +23,7 @@
 mod adamw;
 mod bias;
 mod conv;
+mod dropout;
 mod grid;
 mod layer_norm;
 mod norm;
@@ -31,6 +33,7 @@ mod softmax;
 pub use adamw::AdamW;
 pub use bias::add_rows;
 pub use conv::conv2d;
+pub use dropout::mul_mask;
 pub use grid::{add_upsampled, block_mean};
 pub use layer_norm::layer_norm;
 pub use norm::{add_relu, batch_norm_train, BatchStats};
