@@ -76,7 +76,8 @@ pub use weights::{load, save};
 
 /// Runs candle's element-wise CPU ops on the calling thread (`CANDLE_NUM_THREADS=1`)
 /// unless the environment says otherwise; convolutions, GEMMs and our kernels keep
-/// rayon's pool of all cores. Call before any tensor op (first thing in `main`).
+/// rayon's pool of all (physical) cores, whose count goes into `RAYON_NUM_THREADS`
+/// unless set. Call before any tensor op (first thing in `main`).
 ///
 /// Why: candle 0.11.1 splits every element-wise op of ≥ 64 Ki elements over a
 /// pool whose threads spin-wait for work and for each other. On 2 cores shared with
@@ -94,6 +95,13 @@ pub fn init_cpu_threads() {
     if std::env::var_os("CANDLE_NUM_THREADS").is_none() {
         // Edition 2021: set_var is safe; called before any thread is started.
         std::env::set_var("CANDLE_NUM_THREADS", "1");
+    }
+    if std::env::var_os("RAYON_NUM_THREADS").is_none() {
+        // The count candle picks by default (physical cores), fixed once: without
+        // the variable candle counts them afresh on every matmul, parsing
+        // /proc/cpuinfo (2 % of a compact training step).
+        let n = candle_core::utils::get_num_threads();
+        std::env::set_var("RAYON_NUM_THREADS", n.to_string());
     }
     #[cfg(all(target_os = "linux", target_env = "gnu"))]
     // SAFETY: mallopt only changes allocator parameters; called before other threads.
