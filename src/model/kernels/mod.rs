@@ -11,9 +11,13 @@
 //! gradient re-runs the tiled forward on transposed tensors, and its batch norm is
 //! a dozen element-wise passes forward and as many backward (`tat-sumo bench model`
 //! measured candle 14–17× slower than PyTorch's training on the same graph before
-//! these kernels, 3.5 against 60 samples/s for compact TAT-CT; with them 47 against
-//! 85, and 12 with candle's own ops under the same process settings: README
+//! these kernels, 3.5 against 60 samples/s for compact TAT-CT; with them 66 against
+//! 81, and 13 with candle's own ops under the same process settings: README
 //! "Speed of the model on the CPU").
+//!
+//! The element-wise loops are compiled for AVX-512 and AVX2 + FMA besides baseline
+//! x86-64 and picked at run time (`multiversion`), as gemm picks its kernels, so the
+//! binary runs on any x86-64 CPU.
 //!
 //! Every op here takes `f32` tensors on the CPU, NCHW, and is tested against
 //! candle's own ops (values and gradients) in this module's tests; the callers
