@@ -259,20 +259,20 @@ impl Linear {
 
 impl Module for Linear {
     fn forward(&self, x: &Tensor) -> Result<Tensor> {
-        let dims = x.dims();
-        let k = dims.last().copied().unwrap_or(1);
         let w = self.weight.t()?;
         // One 2-D GEMM over all leading axes (a broadcast weight's gradient would be
         // summed over them).
-        let y = if dims.len() > 2 {
-            let mut out = dims.to_vec();
-            *out.last_mut().expect("more than two axes") = self.weight.dim(0)?;
-            x.contiguous()?
-                .reshape((x.elem_count() / k.max(1), k))?
-                .matmul(&w)?
-                .reshape(out)?
-        } else {
-            x.matmul(&w)?
+        let y = match x.dims() {
+            [lead @ .., k] if lead.len() > 1 => {
+                let rows: usize = lead.iter().product();
+                let mut out = lead.to_vec();
+                out.push(self.weight.dim(0)?);
+                x.contiguous()?
+                    .reshape((rows, *k))?
+                    .matmul(&w)?
+                    .reshape(out)?
+            }
+            _ => x.matmul(&w)?,
         };
         match &self.bias {
             Some(b) => super::kernels::add_rows(&y, b),
