@@ -117,7 +117,7 @@ impl Recorder {
                     .map_err(|e| format!("{}: {e}", path.display()))?;
             }
         }
-        if self.frames % self.cfg.gif_every.max(1) == 0 {
+        if self.frames.is_multiple_of(self.cfg.gif_every.max(1)) {
             // Camera | BEV | top-down, each scaled to the GIF's height.
             let h = self.cfg.gif_height_px.max(16) as usize;
             let panels = [
@@ -165,7 +165,7 @@ impl Recorder {
 
 impl TickObserver for Recorder {
     fn wants(&self, tick: u64) -> Sensors {
-        let on = self.error.is_none() && tick % self.cfg.every_ticks.max(1) == 0;
+        let on = self.error.is_none() && tick.is_multiple_of(self.cfg.every_ticks.max(1));
         Sensors {
             privileged: false,
             lidar: on,
@@ -174,7 +174,7 @@ impl TickObserver for Recorder {
     }
 
     fn on_tick(&mut self, view: &TickView<'_>) {
-        if self.error.is_some() || view.tick % self.cfg.every_ticks.max(1) != 0 {
+        if self.error.is_some() || !view.tick.is_multiple_of(self.cfg.every_ticks.max(1)) {
             return;
         }
         if let Err(e) = self.record(view) {

@@ -298,7 +298,7 @@ impl Agent for NeuralAgent {
     }
 
     fn run_step(&mut self, input: &AgentInput<'_>) -> Result<AgentOutput, AgentError> {
-        let due = self.tick % self.run_every == 0
+        let due = self.tick.is_multiple_of(self.run_every)
             || (self.waypoints.is_empty() && self.cilrs_control.is_none());
         self.tick += 1;
         if due {

@@ -82,7 +82,7 @@ struct Keep {
 
 impl TickObserver for Keep {
     fn on_tick(&mut self, view: &TickView<'_>) {
-        if view.tick % self.every == 0 && self.worlds.len() < self.max {
+        if view.tick.is_multiple_of(self.every) && self.worlds.len() < self.max {
             self.worlds.push(view.world.clone());
         }
     }

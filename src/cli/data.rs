@@ -265,7 +265,7 @@ pub fn dataset(args: DatasetArgs) -> anyhow::Result<ExitCode> {
                 }
                 let sensing = &scenes[&r.net];
                 for f in ds.route_frames(i)? {
-                    if k % every.max(1) == 0 {
+                    if k.is_multiple_of(every.max(1)) {
                         checked += 1;
                         let d = format!("{:016x}", render_frame(sensing, &f).digest());
                         if d != f.digest {

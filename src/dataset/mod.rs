@@ -239,7 +239,7 @@ impl FrameLogger {
 
 impl TickObserver for FrameLogger {
     fn on_tick(&mut self, view: &TickView<'_>) {
-        if self.error.is_some() || view.tick % FRAME_EVERY_TICKS != 0 {
+        if self.error.is_some() || !view.tick.is_multiple_of(FRAME_EVERY_TICKS) {
             return;
         }
         if let Err(e) = self.log(view) {

@@ -420,13 +420,13 @@ impl ModelConfig {
                         "n_layer and ff_dim must be at least 1".into(),
                     );
                 }
-                if t.n_head == 0 || t.d_model % t.n_head != 0 {
+                if t.n_head == 0 || !t.d_model.is_multiple_of(t.n_head) {
                     return err(
                         "decoder.tat.n_head",
                         format!("{} heads do not divide d_model {}", t.n_head, t.d_model),
                     );
                 }
-                if t.memory_pe == MemoryPe::Sine2d && t.d_model % 4 != 0 {
+                if t.memory_pe == MemoryPe::Sine2d && !t.d_model.is_multiple_of(4) {
                     return err(
                         "decoder.tat.memory_pe",
                         format!("sine2d needs d_model divisible by 4, got {}", t.d_model),
@@ -461,7 +461,7 @@ impl ModelConfig {
                 "n_layer and block_exp must be at least 1",
             ));
         }
-        if g.n_head == 0 || self.backbone.base_width % g.n_head != 0 {
+        if g.n_head == 0 || !self.backbone.base_width.is_multiple_of(g.n_head) {
             return Err(ModelError::config(
                 "backbone.gpt.n_head",
                 format!(

@@ -75,7 +75,7 @@ pub fn sine_encoding_2d(h: usize, w: usize, d: usize, device: &Device) -> Result
     let eps = 1e-6;
     let channel = |pos: f64, i: usize| {
         let dim_t = 10000f64.powf((2 * (i / 2)) as f64 / half as f64);
-        if i % 2 == 0 {
+        if i.is_multiple_of(2) {
             (pos / dim_t).sin()
         } else {
             (pos / dim_t).cos()

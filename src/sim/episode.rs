@@ -438,9 +438,8 @@ async fn drive(
         driven.push(state.pose.position());
         let outcome = criteria.tick(&world);
         if let Some(every) = cfg.progress_every_s {
-            if (time / STEP_LENGTH_S).round() as u64
-                % ((every / STEP_LENGTH_S).round().max(1.0) as u64)
-                == 0
+            if ((time / STEP_LENGTH_S).round() as u64)
+                .is_multiple_of((every / STEP_LENGTH_S).round().max(1.0) as u64)
             {
                 tracing::info!(
                     "route {}: {:.0} s, RC {:.1} %, {:.1} m/s, {} infractions",
