@@ -12,6 +12,7 @@
 //! stages) several samples' columns go side by side into one GEMM.
 
 use std::cell::RefCell;
+use std::ops::Range;
 
 use candle_core::{CpuStorage, CustomOp2, CustomOp3, Layout, Result, Shape, Tensor};
 use gemm::Parallelism;
@@ -201,11 +202,7 @@ fn im2col(g: &Geom, x: &[f32], scratch: &mut Vec<f32>, col: &mut [f32], ld: usiz
                     let (a, b) = (y0 * ow + lo, (y1 - 1) * ow + hi);
                     let s0 = (y0 + ky - p) * g.w + (lo as isize + d) as usize;
                     dst[a..b].copy_from_slice(&plane[s0..s0 + b - a]);
-                    for oy in y0..y1 {
-                        let row = &mut dst[oy * ow..(oy + 1) * ow];
-                        row[..lo].fill(0.0);
-                        row[hi..].fill(0.0);
-                    }
+                    zero_outside(dst, ow, y0..y1, lo..hi);
                     continue;
                 }
                 for oy in 0..g.oh {
@@ -224,6 +221,15 @@ fn im2col(g: &Geom, x: &[f32], scratch: &mut Vec<f32>, col: &mut [f32], ld: usiz
                 }
             }
         }
+    }
+}
+
+/// Zeroes the columns outside `cols` of rows `rows` of `m` (rows of `ow`).
+fn zero_outside(m: &mut [f32], ow: usize, rows: Range<usize>, cols: Range<usize>) {
+    for oy in rows {
+        let row = &mut m[oy * ow..(oy + 1) * ow];
+        row[..cols.start].fill(0.0);
+        row[cols.end..].fill(0.0);
     }
 }
 
@@ -270,11 +276,7 @@ fn col2im(
                         // The columns outside lo..hi fall outside the image: zeroed,
                         // so that one sum across the valid rows adds nothing there.
                         let ow = g.ow;
-                        for oy in y0..y1 {
-                            let row = &mut src[oy * ow..(oy + 1) * ow];
-                            row[..lo].fill(0.0);
-                            row[hi..].fill(0.0);
-                        }
+                        zero_outside(src, ow, y0..y1, lo..hi);
                         let (a, b) = (y0 * ow + lo, (y1 - 1) * ow + hi);
                         let d0 = (y0 + ky - p) * g.w + (lo as isize + d) as usize;
                         for (o, v) in plane[d0..d0 + b - a].iter_mut().zip(&src[a..b]) {
