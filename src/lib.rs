@@ -4,27 +4,48 @@
 //! controller and a vehicle model, and every route is scored with the CARLA
 //! leaderboard's metrics. See `DESIGN.md` in the shared folder for the data flow.
 //!
-//! Layout (arrows point down; a module uses only those above it):
-//! - [`units`], [`geom`]: unit newtypes; poses, polylines and frame conversions.
-//! - [`provision`]: where the project's files and SUMO live.
+//! Layout, by floors: a module uses only modules on floors below its own (never one
+//! on its own floor or above). `layering_tests` reads every `crate::` path in `src/`
+//! and checks it against this table.
+//!
+//! | floor | modules |
+//! | --- | --- |
+//! | 0 | [`units`], [`provision`] |
+//! | 1 | [`geom`] |
+//! | 2 | [`traci`], [`net`], [`world`] |
+//! | 3 | [`scenario`], [`control`], [`model`] |
+//! | 4 | [`sensors`], [`score`] |
+//! | 5 | [`dataset`], [`plot`] |
+//! | 6 | [`agent`], [`train`] |
+//! | 7 | [`sim`] |
+//! | 8 | [`eval`], [`record`] |
+//! | 9 | [`bench`](mod@bench) |
+//! | 10 | [`cli`] |
+//!
+//! - [`units`]: unit newtypes; [`provision`]: where the project's files and SUMO live.
+//! - [`geom`]: poses, polylines and frame conversions.
 //! - [`traci`]: the TraCI wire codec, an async connection, domains, subscriptions,
 //!   and the `sumo` launcher.
 //! - [`net`]: the road network read from any `.net.xml`, its spatial index and
 //!   lane-level routing; building the shipped towns.
-//! - [`scenario`]: route files (leaderboard XML), route generation, traffic demand.
 //! - [`world`]: one tick's snapshot (ego, actors as boxes, light states).
-//! - [`sensors`]: the static 3-D scene of a net, ray-cast LiDAR and its BEV
-//!   histogram, the front camera, a top-down view for people.
+//! - [`scenario`]: route files (leaderboard XML), route generation, the route planner
+//!   (dense route, sparse plan, target points and commands), traffic demand,
+//!   scripted events as data.
 //! - [`control`]: Transfuser's PID waypoint controller; the kinematic bicycle model.
 //! - [`model`]: the driving models in candle (ResNet trunks, Transfuser fusion, the TAT
 //!   decoder, GRU and CILRS baselines), their configs and safetensors I/O.
-//! - [`agent`]: the `Agent` trait, the route planner giving target points and commands.
-//! - [`sim`]: one episode, tick by tick: SUMO, world snapshot, agent, vehicle model.
+//! - [`sensors`]: the static 3-D scene of a net, ray-cast LiDAR and its BEV
+//!   histogram, the front camera, the sensors an agent asks for.
+//! - [`score`]: leaderboard 1.0 criteria, penalties, scores, results.json and
+//!   summary.md — pure, no SUMO.
 //! - [`dataset`]: the training-data log (frames of the expert's drives) and reading it.
-//! - [`train`]: training samples from the logs (sensors re-rendered, augmented).
-//! - [`eval`]: leaderboard 1.0 criteria, penalties, scores, results.json and summary.md;
-//!   the batch runner (jobs, resume, shards) and scenario regression.
 //! - [`plot`]: a PNG per route: the map, the route, the driven path, the infractions.
+//! - [`agent`]: the `Agent` trait, the privileged expert, neural agents.
+//! - [`train`]: training samples from the logs (sensors re-rendered, augmented).
+//! - [`sim`]: one episode, tick by tick: SUMO, world snapshot, agent, vehicle model,
+//!   criteria; episode observers.
+//! - [`eval`]: the batch runner (jobs, resume, shards) and scenario regression.
 //! - [`record`]: recordings of a run for people (camera, BEV, top-down PNGs and a GIF).
 //! - [`bench`](mod@bench): measured speed beside the alternatives (`tat-sumo bench`).
 //! - [`cli`]: clap commands turning arguments into validated configs.
@@ -47,9 +68,13 @@ pub mod plot;
 pub mod provision;
 pub mod record;
 pub mod scenario;
+pub mod score;
 pub mod sensors;
 pub mod sim;
 pub mod traci;
 pub mod train;
 pub mod units;
 pub mod world;
+
+#[cfg(test)]
+mod layering_tests;

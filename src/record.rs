@@ -6,10 +6,10 @@
 //! recording (the files written so far stay) and is reported by [`Recorder::error`];
 //! the drive goes on.
 
-use crate::agent::Sensors;
 use crate::plot::encode_png;
 use crate::sensors::topdown::{self, Overlay, TopDownConfig};
 use crate::sensors::Sensing;
+use crate::sensors::Sensors;
 use crate::sim::{TickObserver, TickView};
 use std::fs::File;
 use std::io::BufWriter;
@@ -188,7 +188,7 @@ impl TickObserver for Recorder {
         }
     }
 
-    fn on_finish(&mut self, _record: &crate::eval::RouteRecord) {
+    fn on_finish(&mut self, _record: &crate::score::RouteRecord) {
         // Dropping the encoder writes the GIF's trailer.
         self.gif = None;
     }

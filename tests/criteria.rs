@@ -4,16 +4,17 @@
 //! route, and out of time.
 
 use crate::util::root;
-use tat_sumo::agent::{Agent, AgentError, AgentInput, AgentOutput, RouteContext, Sensors};
+use tat_sumo::agent::{Agent, AgentError, AgentInput, AgentOutput, RouteContext};
 use tat_sumo::control::WaypointController;
 use tat_sumo::eval::batch::{run_batch, BatchConfig};
-use tat_sumo::eval::{InfractionKind, RouteRecord};
 use tat_sumo::geom::{Point2, Vector2};
 use tat_sumo::net::Net;
 use tat_sumo::scenario::events::{EventKind, ScenarioSpec};
 use tat_sumo::scenario::{
     generate_routes, plan_route, Coords, GenConfig, PlanOptions, PlannedRoute, RouteFile, RouteSpec,
 };
+use tat_sumo::score::{InfractionKind, RouteRecord};
+use tat_sumo::sensors::Sensors;
 use tat_sumo::units::MetersPerSecond;
 
 /// Follows a dense route (its own, or the episode's) at `speed`, `offset` metres to

@@ -2,10 +2,11 @@
 //! to it, episodes scored by the criteria.
 
 use crate::util::root;
-use tat_sumo::agent::{Agent, AgentError, AgentInput, AgentOutput, RouteContext, Sensors};
+use tat_sumo::agent::{Agent, AgentError, AgentInput, AgentOutput, RouteContext};
 use tat_sumo::control::Control;
 use tat_sumo::net::Net;
 use tat_sumo::scenario::{plan_route, Coords, PlanOptions, RouteFile};
+use tat_sumo::sensors::Sensors;
 use tat_sumo::sim::{run_episode, EgoSpec, EpisodeConfig};
 use tat_sumo::traci::subscription::Domain;
 use tat_sumo::traci::vehicle::{self, AddVehicle, KeepRoute, MoveToXY};
@@ -197,7 +198,7 @@ fn a_sumo_killed_mid_route_is_recorded_and_the_batch_goes_on() {
         results.records[1].status.as_str(),
         "Failed - Simulation crashed"
     );
-    let written = tat_sumo::eval::Results::read(&dir.path().join("out/results.json")).unwrap();
+    let written = tat_sumo::score::Results::read(&dir.path().join("out/results.json")).unwrap();
     assert_eq!(written.records.len(), 2);
     assert!(dir.path().join("out/summary.md").is_file());
 }
@@ -239,7 +240,7 @@ fn expert_drives_a_clean_route_with_ds_100() {
     assert_eq!(rec.status.as_str(), "Completed");
     assert_eq!(rec.scores.score_composed.0, 100.0);
     assert_eq!(rec.scores.score_penalty.0, 1.0);
-    assert!(tat_sumo::eval::InfractionKind::ALL
+    assert!(tat_sumo::score::InfractionKind::ALL
         .iter()
         .all(|&k| rec.count(k) == 0));
 }
@@ -355,7 +356,7 @@ fn shards_merged_and_resumed_runs_equal_the_unsharded_run() {
         parts.iter().all(|p| p.records.len() == 1),
         "disjoint shards of one route each"
     );
-    let merged = tat_sumo::eval::merge(&parts);
+    let merged = tat_sumo::score::merge(&parts);
     merged.write(&dir.path().join("merged.json")).unwrap();
     let whole = std::fs::read_to_string(dir.path().join("all/results.json")).unwrap();
     let merged = std::fs::read_to_string(dir.path().join("merged.json")).unwrap();

@@ -115,7 +115,7 @@ fn train_resume_and_drive_with_the_model() {
     .unwrap();
     let plan =
         tat_sumo::scenario::plan_route(&net, &routes.routes[0], &Default::default()).unwrap();
-    let sparse = tat_sumo::agent::route_planner::sparse_plan(&plan, &net);
+    let sparse = tat_sumo::scenario::route_planner::sparse_plan(&plan, &net);
     let ctx = RouteContext {
         net: &net,
         route: &plan,

@@ -33,11 +33,12 @@
 //! let agent = ExpertAgent::new(ExpertConfig::default());
 //! ```
 
-use super::{Agent, AgentError, AgentInput, AgentOutput, RouteContext, Sensors};
+use super::{Agent, AgentError, AgentInput, AgentOutput, RouteContext};
 use crate::control::{ControllerConfig, WaypointController};
 use crate::geom::{Point2, Pose2, Vector2};
 use crate::net::{Direction, EdgeFunction, Net, StepKind};
 use crate::scenario::PlannedRoute;
+use crate::sensors::Sensors;
 use crate::units::{MetersPerSecond, Radians};
 use crate::world::{ActorKind, World};
 

@@ -5,8 +5,9 @@
 //!   junction speeds, gaps, pedestrians, lights, stop signs, yielding); its
 //!   waypoints are the training targets.
 //! - [`neural`]: trained models (TAT, GRU, CILRS) driving from the sensors.
-//! - [`route_planner`]: the sparse route plan with CARLA road options, and
-//!   Transfuser's `RoutePlanner` turning it into the target point.
+//!
+//! The route planner giving target points and commands is `scenario`'s
+//! ([`RoutePlanner`](crate::scenario::RoutePlanner)).
 //!
 //! Frames: an agent's waypoints and target point are in the **ego frame** (x forward,
 //! y left, metres, origin at the ego's centre); the world it may see is in the net's
@@ -14,41 +15,13 @@
 
 pub mod expert;
 pub mod neural;
-pub mod route_planner;
 
 use crate::control::Control;
 use crate::geom::Point2;
 use crate::net::Net;
-use crate::scenario::PlannedRoute;
+use crate::scenario::{PlanPoint, PlannedRoute, RoadOption};
+use crate::sensors::Sensors;
 use crate::world::World;
-use route_planner::{PlanPoint, RoadOption};
-
-/// What an agent needs synthesised for it each tick.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
-pub struct Sensors {
-    /// Sees the whole [`World`] (actors, light states) and the dense route.
-    pub privileged: bool,
-    /// The LiDAR BEV histogram.
-    pub lidar: bool,
-    /// The front RGB camera.
-    pub camera: bool,
-}
-
-impl Sensors {
-    /// Both what `self` and `other` ask for.
-    pub fn union(self, other: Sensors) -> Sensors {
-        Sensors {
-            privileged: self.privileged || other.privileged,
-            lidar: self.lidar || other.lidar,
-            camera: self.camera || other.camera,
-        }
-    }
-
-    /// Whether any synthesised sensor (LiDAR or camera) is asked for.
-    pub fn any_rendered(self) -> bool {
-        self.lidar || self.camera
-    }
-}
 
 /// What an agent is told when a route starts.
 #[derive(Clone, Copy)]

@@ -12,18 +12,16 @@
 //! A failed forward pass or a non-finite output is an [`AgentError`]: the runner
 //! brakes the ego and counts it; nothing panics.
 
-use super::{Agent, AgentError, AgentInput, AgentOutput, RouteContext, Sensors};
+use super::{Agent, AgentError, AgentInput, AgentOutput, RouteContext};
 use crate::control::{Control, WaypointController};
 use crate::geom::Point2;
 use crate::model::config::DecoderKind;
 use crate::model::{DrivingModel, Mode, ModelInputs, Prediction};
-use crate::sensors::SensorRig;
+use crate::sensors::Sensors;
+use crate::sensors::{SensorRig, RIG_FILE};
 use crate::units::MetersPerSecond;
 use candle_core::{Device, Tensor};
 use std::path::{Path, PathBuf};
-
-/// The file beside the weights naming the rig the model was trained with.
-pub const RIG_FILE: &str = "rig.json";
 
 /// What stops a model directory from becoming an agent.
 #[derive(Debug, thiserror::Error)]

@@ -203,7 +203,12 @@ fn cast_parry(scene: &Scene, world: &World, cfg: &crate::sensors::LidarConfig) -
         .into_iter()
         .map(|i| scene.solids[i as usize])
         .collect();
-    boxes.extend(world.actors.iter().map(|a| lidar::actor_cuboid(scene, a)));
+    boxes.extend(
+        world
+            .actors
+            .iter()
+            .map(|a| crate::sensors::cuboid::actor_cuboid(scene, a)),
+    );
     // parry works in f32: boxes relative to the sensor keep the precision.
     let parts: Vec<(Pose, SharedShape)> = boxes
         .iter()

@@ -3,10 +3,10 @@
 use super::net::resolve_net;
 use crate::agent::Agent;
 use crate::eval::batch::{run_batch, run_batch_observed, BatchConfig, Shard};
-use crate::eval::{merge, summary_markdown, Results};
 use crate::net::{Net, NetInfo};
 use crate::record::{RecordConfig, Recorder};
 use crate::scenario::{Coords, RouteFile};
+use crate::score::{merge, summary_markdown, Results};
 use crate::sensors::{SceneConfig, Sensing, SensorRig};
 use crate::sim::TrafficConfig;
 use crate::sim::{NoObserver, TickObserver};
@@ -240,7 +240,7 @@ pub(crate) fn read_routes(path: &Path, net: &Net, carla: bool) -> anyhow::Result
 /// After each route: its line on the terminal and its picture in `out`.
 fn report_route(
     out: &Path,
-    rec: &crate::eval::RouteRecord,
+    rec: &crate::score::RouteRecord,
     ep: &crate::sim::EpisodeOutcome,
     plan: &crate::scenario::PlannedRoute,
     net: &Net,
@@ -269,7 +269,7 @@ fn report_route(
     }
 }
 
-fn print_record(r: &crate::eval::RouteRecord) {
+fn print_record(r: &crate::score::RouteRecord) {
     println!(
         "route {}: {}  DS {:.2}  RC {:.2}  IS {:.3}  ({:.1} s game time, {:.1} s wall)",
         r.route_id,
@@ -280,7 +280,7 @@ fn print_record(r: &crate::eval::RouteRecord) {
         r.meta.duration_game,
         r.meta.duration_system
     );
-    for kind in crate::eval::InfractionKind::ALL {
+    for kind in crate::score::InfractionKind::ALL {
         for m in r.infractions.get(kind) {
             println!("    {}: {m}", kind.key());
         }

@@ -148,7 +148,7 @@ pub fn model(args: ModelArgs) -> anyhow::Result<ExitCode> {
     let ModelCommand::Export { src, out, f32 } = args.command;
     let (model, varmap) = weights::load(&src, &candle_core::Device::Cpu)
         .with_context(|| format!("reading the model in {}", src.display()))?;
-    let rig_src = src.join(crate::agent::neural::RIG_FILE);
+    let rig_src = src.join(crate::sensors::RIG_FILE);
     anyhow::ensure!(
         rig_src.is_file(),
         "{}: missing; a model directory needs the rig it was trained with",
@@ -162,7 +162,7 @@ pub fn model(args: ModelArgs) -> anyhow::Result<ExitCode> {
     } else {
         weights::save_weights_f16(&dst, &varmap)?;
     }
-    let rig_dst = out.join(crate::agent::neural::RIG_FILE);
+    let rig_dst = out.join(crate::sensors::RIG_FILE);
     std::fs::copy(&rig_src, &rig_dst)
         .with_context(|| format!("copying {} to {}", rig_src.display(), rig_dst.display()))?;
     let bytes = std::fs::metadata(&dst).map(|m| m.len()).unwrap_or(0);

@@ -17,13 +17,12 @@
 //! Frames: `world` is in the net's frame; `target` and `waypoints` in the ego frame
 //! (x forward, y left, metres).
 
-use crate::agent::route_planner::RoadOption;
-use crate::agent::Sensors;
 use crate::control::Control;
 use crate::geom::Point2;
 use crate::net::Net;
+use crate::scenario::route_planner::RoadOption;
+use crate::sensors::Sensors;
 use crate::sensors::{Observation, SceneConfig, Sensing, SensorRig};
-use crate::sim::{TickObserver, TickView};
 use crate::world::World;
 use flate2::read::GzDecoder;
 use flate2::write::GzEncoder;
@@ -133,7 +132,7 @@ pub fn render_frame(sensing: &Sensing, frame: &Frame) -> Observation {
     sensing.observe(&frame.world, FRAME_SENSORS, frame.sensor_seed)
 }
 
-/// Logs one route's frames (an episode observer). Frames go to a temporary file that
+/// Logs one route's frames (`sim` feeds it as an episode observer). Frames go to a temporary file that
 /// becomes `path` when the route ends, so a killed run leaves no half-written file.
 pub struct FrameLogger {
     route_id: String,
@@ -177,29 +176,40 @@ impl FrameLogger {
         self.out = None;
     }
 
-    fn log(&mut self, view: &TickView<'_>) -> Result<(), String> {
-        let here = view.world.ego.pose.position();
+    /// The route whose frames this logs.
+    pub fn route_id(&self) -> &str {
+        &self.route_id
+    }
+
+    /// Log `frame` (its `digest` is filled in here, and only the lights whose heads
+    /// the camera could see are kept: the rest is dead weight). After a failure the
+    /// log stays stopped.
+    pub fn push(&mut self, frame: Frame) {
+        if self.error.is_some() {
+            return;
+        }
+        if let Err(e) = self.write(frame) {
+            self.fail(e);
+        }
+    }
+
+    /// The route is over: the frames file takes its final name.
+    pub fn finish(&mut self) {
+        if let Err(e) = self.close() {
+            self.fail(e);
+        }
+    }
+
+    fn write(&mut self, mut frame: Frame) -> Result<(), String> {
+        let here = frame.world.ego.pose.position();
         let reach = self.sensing.rig.camera.far_m + 10.0;
-        // Only the lights whose heads the camera could see: the rest is dead weight.
-        let mut world = view.world.clone();
         let scene = &self.sensing.scene;
-        world.lights.retain(|tls, _| {
+        frame.world.lights.retain(|tls, _| {
             scene.heads.iter().any(|h| {
                 let c = scene.solids[h.solid].center;
                 &h.tls == tls && (Point2::new(c[0], c[1]) - here).norm() <= reach
             })
         });
-        let mut frame = Frame {
-            route_id: self.route_id.clone(),
-            tick: view.tick,
-            world,
-            target: view.target,
-            command: view.command,
-            control: view.control,
-            waypoints: view.output.map(|o| o.waypoints.clone()).unwrap_or_default(),
-            sensor_seed: view.sensor_seed,
-            digest: String::new(),
-        };
         frame.digest = format!("{:016x}", render_frame(&self.sensing, &frame).digest());
         if self.out.is_none() {
             if let Some(dir) = self.tmp.parent() {
@@ -234,23 +244,6 @@ impl FrameLogger {
                 .map_err(|e| format!("{}: {e}", self.path.display()))?;
         }
         Ok(())
-    }
-}
-
-impl TickObserver for FrameLogger {
-    fn on_tick(&mut self, view: &TickView<'_>) {
-        if self.error.is_some() || !view.tick.is_multiple_of(FRAME_EVERY_TICKS) {
-            return;
-        }
-        if let Err(e) = self.log(view) {
-            self.fail(e);
-        }
-    }
-
-    fn on_finish(&mut self, _record: &crate::eval::RouteRecord) {
-        if let Err(e) = self.close() {
-            self.fail(e);
-        }
     }
 }
 

@@ -5,12 +5,12 @@
 //! Record `index` = the route's position in its file, so shards of one file and an
 //! unsharded run give the same indices and merge into the same results.
 
-use super::{summary_markdown, Results, RouteRecord};
 use crate::agent::Agent;
 use crate::net::Net;
 use crate::scenario::events::{place_events, ScenarioMap};
 use crate::scenario::RouteSpec;
 use crate::scenario::{plan_route, PlanError, PlanOptions, PlannedRoute, RouteFile};
+use crate::score::{summary_markdown, Results, RouteRecord};
 use crate::sim::{run_episode_observed, EpisodeConfig, EpisodeOutcome, NoObserver, TickObserver};
 use std::collections::VecDeque;
 use std::path::{Path, PathBuf};
@@ -104,7 +104,7 @@ pub enum BatchError {
         source: PlanError,
     },
     #[error(transparent)]
-    Results(#[from] super::ResultsError),
+    Results(#[from] crate::score::ResultsError),
     #[error("writing {path}")]
     Io {
         path: String,

@@ -27,10 +27,10 @@
 //! Unknown keys anywhere are errors naming the file, line and key.
 
 use super::batch::{run_batch, BatchConfig};
-use super::{InfractionKind, RouteRecord};
 use crate::agent::Agent;
 use crate::scenario::events::{EventKind, ScenarioSpec};
 use crate::scenario::{Coords, RouteFile};
+use crate::score::{InfractionKind, RouteRecord};
 use crate::sim::TrafficConfig;
 use serde::Deserialize;
 use std::collections::BTreeMap;

@@ -1,5 +1,7 @@
-//! Scenarios: route files (the CARLA leaderboard's XML), route generation, and the
-//! traffic demand SUMO simulates around the ego.
+//! Scenarios: route files (the CARLA leaderboard's XML), route generation, the route
+//! planner (keypoints snapped to lanes, the dense route, the sparse plan with CARLA
+//! road options and the target points an agent follows), the traffic demand SUMO
+//! simulates around the ego, and scripted events as data. No TraCI: `sim` runs them.
 
 pub mod route_file;
 
@@ -19,6 +21,10 @@ pub use events::{
     parse_scenarios, place, place_events, read_scenarios, scenarios_xml, EventKind, EventParams,
     EventRunner, EventState, PlaceError, Placement, ScenarioError, ScenarioMap, ScenarioSpec,
 };
+
+pub mod route_planner;
+
+pub use route_planner::{sparse_plan, PlanPoint, RoadOption, RoutePlanner};
 
 pub mod gen;
 

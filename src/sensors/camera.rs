@@ -12,7 +12,7 @@
 //! y left, z up; pixel (u, v) with u to the right and v down, (0, 0) the top-left
 //! corner, pixel centres at half-integers; u = cx − f·y/x, v = cy − f·z/x.
 
-use super::lidar::actor_cuboid;
+use super::cuboid::actor_cuboid;
 use super::scene::{Lamp, Scene, LAMP_SIZE_M, LAMP_Z_OFFSETS};
 use super::{Class, Cuboid, Rgb};
 use crate::geom::Point2;

@@ -7,8 +7,10 @@
 //!
 //! Frame: the net's (metres, ENU, z up); `yaw` counter-clockwise from +x.
 
-use super::{Class, Rgb};
+use super::scene::{surface_height, Scene};
+use super::{Class, Fnv1a, Rgb};
 use crate::geom::Point2;
+use crate::world::{Actor, ActorKind};
 
 /// An upright box.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -142,6 +144,53 @@ impl Cuboid {
         }
         (t0 < t_max).then_some(t0)
     }
+}
+
+/// Vehicle colours (cars vary theirs; the LiDAR does not care, the camera does).
+const VEHICLE_COLORS: [Rgb; 8] = [
+    [40, 80, 160],
+    [180, 30, 30],
+    [220, 220, 225],
+    [25, 25, 28],
+    [120, 125, 130],
+    [30, 110, 60],
+    [200, 170, 40],
+    [90, 50, 120],
+];
+const CLOTHES: [Rgb; 5] = [
+    [220, 120, 60],
+    [60, 90, 170],
+    [170, 40, 60],
+    [50, 50, 55],
+    [230, 200, 90],
+];
+
+/// An actor's box, standing on the ground it is on (pedestrians on a sidewalk stand
+/// on its top).
+pub fn actor_cuboid(scene: &Scene, a: &Actor) -> Cuboid {
+    let p = a.pose.position();
+    let hash = Fnv1a::of(&a.id) as usize;
+    let (class, color, base) = match a.kind {
+        ActorKind::Vehicle => (
+            Class::Vehicle,
+            VEHICLE_COLORS[hash % VEHICLE_COLORS.len()],
+            0.0,
+        ),
+        ActorKind::Bicycle => (Class::Bicycle, Class::Bicycle.color(), 0.0),
+        ActorKind::Pedestrian => (
+            Class::Pedestrian,
+            CLOTHES[hash % CLOTHES.len()],
+            surface_height(scene.ground.class_at(p.x, p.y)),
+        ),
+    };
+    Cuboid::standing(
+        p,
+        a.pose.yaw,
+        [a.length, a.width, a.height],
+        base,
+        class,
+        color,
+    )
 }
 
 #[cfg(test)]

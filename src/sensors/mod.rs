@@ -33,9 +33,35 @@ pub use ground::GroundMap;
 pub use lidar::{LidarConfig, PointCloud, Sweep};
 pub use scene::{Scene, SceneConfig};
 
-use crate::agent::Sensors;
 use crate::world::World;
 use serde::{Deserialize, Serialize};
+
+/// What an agent needs synthesised for it each tick.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+pub struct Sensors {
+    /// Sees the whole [`World`](crate::world::World) (actors, light states) and the dense route.
+    pub privileged: bool,
+    /// The LiDAR BEV histogram.
+    pub lidar: bool,
+    /// The front RGB camera.
+    pub camera: bool,
+}
+
+impl Sensors {
+    /// Both what `self` and `other` ask for.
+    pub fn union(self, other: Sensors) -> Sensors {
+        Sensors {
+            privileged: self.privileged || other.privileged,
+            lidar: self.lidar || other.lidar,
+            camera: self.camera || other.camera,
+        }
+    }
+
+    /// Whether any synthesised sensor (LiDAR or camera) is asked for.
+    pub fn any_rendered(self) -> bool {
+        self.lidar || self.camera
+    }
+}
 
 /// An RGB colour.
 pub type Rgb = [u8; 3];
@@ -104,6 +130,9 @@ impl Class {
         }
     }
 }
+
+/// The file beside a model's weights naming the rig it was trained with.
+pub const RIG_FILE: &str = "rig.json";
 
 /// The whole sensor rig (Transfuser's `sensors()`): one config object per sensor, with
 /// the paper's values as defaults.

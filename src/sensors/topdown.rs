@@ -6,7 +6,7 @@
 //! The view turns with the ego: forward is up, the ego sits at `ego_row_frac` of the
 //! height. RGB, row-major.
 
-use super::lidar::actor_cuboid;
+use super::cuboid::actor_cuboid;
 use super::{Class, Cuboid, Rgb, Scene};
 use crate::geom::Point2;
 use crate::world::World;

@@ -2,14 +2,14 @@
 
 use super::observer::{sensor_seed, NoObserver, TickObserver, TickView};
 use super::snapshot::{world_from_subscriptions, CONTEXT_VARS_PERSON, CONTEXT_VARS_VEHICLE};
-use crate::agent::route_planner::{sparse_plan, RoutePlanner};
 use crate::agent::{Agent, AgentInput, RouteContext};
 use crate::control::{Control, EgoState, KinematicBicycle};
-use crate::eval::{FinishInfo, Infraction, RouteCriteria, RouteRecord, RouteStatus};
 use crate::geom::{Point2, Pose2};
 use crate::net::Net;
 use crate::scenario::events::{EventRunner, ScenarioSpec};
+use crate::scenario::route_planner::{sparse_plan, RoutePlanner};
 use crate::scenario::{demand_xml, DemandConfig, DemandEdges, PlannedRoute, RouteSpec};
+use crate::score::{FinishInfo, Infraction, RouteCriteria, RouteRecord, RouteStatus};
 use crate::sensors::Sensing;
 use crate::traci::constants::TL_RED_YELLOW_GREEN_STATE;
 use crate::traci::subscription::{subscribe, subscribe_context, Domain};
@@ -187,7 +187,7 @@ pub async fn run_episode_observed(
         let demand = DemandConfig {
             vehicles: t.vehicles,
             pedestrians: t.pedestrians,
-            duration_s: crate::eval::criteria::route_timeout(plan.length).0 + 60.0,
+            duration_s: crate::score::criteria::route_timeout(plan.length).0 + 60.0,
             seed: route_seed,
             ..DemandConfig::default()
         };

@@ -1,13 +1,16 @@
 //! Watching an episode tick by tick: recordings and the training-data log plug in
-//! here without the episode knowing about either.
+//! here without the episode knowing about either. The training-data log
+//! ([`FrameLogger`]) is fed from here; its file format is `dataset`'s.
 
-use crate::agent::route_planner::RoadOption;
-use crate::agent::{AgentOutput, Sensors};
+use crate::agent::AgentOutput;
 use crate::control::Control;
-use crate::eval::RouteRecord;
+use crate::dataset::{Frame, FrameLogger, FRAME_EVERY_TICKS};
 use crate::geom::Point2;
+use crate::scenario::route_planner::RoadOption;
 use crate::scenario::PlannedRoute;
+use crate::score::RouteRecord;
 use crate::sensors::Observation;
+use crate::sensors::Sensors;
 use crate::world::World;
 
 /// One tick as an observer sees it, after the agent decided.
@@ -50,6 +53,29 @@ pub struct NoObserver;
 
 impl TickObserver for NoObserver {
     fn on_tick(&mut self, _view: &TickView<'_>) {}
+}
+
+impl TickObserver for FrameLogger {
+    fn on_tick(&mut self, view: &TickView<'_>) {
+        if !view.tick.is_multiple_of(FRAME_EVERY_TICKS) {
+            return;
+        }
+        self.push(Frame {
+            route_id: self.route_id().to_string(),
+            tick: view.tick,
+            world: view.world.clone(),
+            target: view.target,
+            command: view.command,
+            control: view.control,
+            waypoints: view.output.map(|o| o.waypoints.clone()).unwrap_or_default(),
+            sensor_seed: view.sensor_seed,
+            digest: String::new(),
+        });
+    }
+
+    fn on_finish(&mut self, _record: &RouteRecord) {
+        self.finish();
+    }
 }
 
 /// The seed of the sensors at `tick` of an episode whose routes are seeded by

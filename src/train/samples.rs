@@ -11,9 +11,9 @@
 //! of view (focal length scaled with the image), the BEV keeps its 32 m × 32 m
 //! (pixels per metre scaled). Frames: ego frame x forward, y left, metres.
 
-use crate::agent::route_planner::RoadOption;
 use crate::dataset::{Dataset, DatasetError, Frame, FRAME_SENSORS};
 use crate::geom::{Point2, Pose2};
+use crate::scenario::route_planner::RoadOption;
 use crate::sensors::{Sensing, SensorRig};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;

@@ -472,7 +472,7 @@ fn validate(
 /// The rig the samples were rendered with, beside the weights (the agent renders
 /// with it).
 fn write_rig(dir: &Path, rig: &crate::sensors::SensorRig) -> Result<(), TrainError> {
-    let path = dir.join(crate::agent::neural::RIG_FILE);
+    let path = dir.join(crate::sensors::RIG_FILE);
     let text = serde_json::to_string_pretty(rig).map_err(|e| TrainError::Bad(e.to_string()))?;
     std::fs::write(&path, text + "\n").map_err(io(&path))
 }

@@ -3,9 +3,9 @@
 //! light states (no SUMO).
 
 use super::*;
-use crate::agent::route_planner::{sparse_plan, PlanPoint, RoadOption};
 use crate::control::{EgoState, KinematicBicycle};
 use crate::geom::PolyLine;
+use crate::scenario::route_planner::{sparse_plan, PlanPoint, RoadOption};
 use crate::scenario::{plan_route, Coords, PlanOptions, RouteFile};
 use crate::units::Seconds;
 use crate::world::{box_corners, Actor, Ego};

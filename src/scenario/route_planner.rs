@@ -13,7 +13,7 @@
 //! GPS converted to metres; tat-sumo has the net's coordinates and uses them directly.
 //!
 //! ```
-//! use tat_sumo::agent::route_planner::{PlanPoint, RoadOption, RoutePlanner};
+//! use tat_sumo::scenario::route_planner::{PlanPoint, RoadOption, RoutePlanner};
 //! use tat_sumo::geom::{Point2, Pose2};
 //!
 //! // Usually `sparse_plan(&planned_route, &net)`.
