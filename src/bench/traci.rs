@@ -14,16 +14,19 @@
 //! interleaved, each repeat in a rotated order, and the median of the repeats is
 //! reported.
 
+use crate::geom::Point2;
 use crate::net::Net;
 use crate::provision::{project_root, venv_python, SumoInstall};
 use crate::scenario::{
     demand_xml, generate_routes, plan_route, DemandConfig, DemandEdges, GenConfig, PlanOptions,
 };
+use crate::sim::EgoLink;
+use crate::sim::EGO_MATCH_THRESHOLD_M;
 use crate::traci::constants::*;
-use crate::traci::subscription::{subscribe, subscribe_context, Domain};
-use crate::traci::vehicle::{self, AddVehicle, KeepRoute, MoveToXY};
-use crate::traci::{person, route, trafficlight, Sumo, SumoConfig};
-use crate::units::Radians;
+use crate::traci::subscription::Domain;
+use crate::traci::vehicle;
+use crate::traci::{person, Sumo, SumoConfig};
+use crate::units::{Meters, Radians};
 use serde::Serialize;
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -275,9 +278,6 @@ fn prepare(
     })
 }
 
-/// moveToXY match threshold of the closed loop's ego, metres.
-pub const EGO_MATCH_THRESHOLD_M: f64 = 10.0;
-
 /// Options every method passes to SUMO besides net, routes, seed and step length.
 const COMMON_ARGS: [&str; 2] = ["--no-warnings", "true"];
 
@@ -341,21 +341,22 @@ async fn tat_sumo(
     sc.extra_args = COMMON_ARGS.iter().map(|s| s.to_string()).collect();
     sc.install = Some(sumo.clone());
     let (_proc, mut c) = Sumo::start(&sc).await?;
-    c.call(route::add("ego_route", &[w.ego_edge.as_str()]))
-        .await?;
-    let mut add = AddVehicle::on_route("ego_route");
-    add.depart_pos = "0";
-    c.call(vehicle::add("ego", add)).await?;
-    c.call(vehicle::set_speed_mode("ego", 0)).await?;
-    c.call(vehicle::set_lane_change_mode("ego", 0)).await?;
-    let (x0, y0, h0) = w.points[0];
-    let place = |x, y, h| MoveToXY {
-        match_threshold: cfg.match_threshold_m,
-        ..MoveToXY::new(x, y, h, KeepRoute::EXACT)
+    // The closed loop's own steps (sim::EgoLink): insert, lights, place, context.
+    let ego = EgoLink {
+        id: "ego".to_string(),
+        length: Meters(0.0),
+        match_threshold_m: cfg.match_threshold_m,
     };
-    c.call(vehicle::move_to_xy("ego", place(x0, y0, h0)))
-        .await?;
-    c.step().await?;
+    ego.insert(&mut c, &w.ego_edge, None).await?;
+    let tls = EgoLink::subscribe_lights(&mut c).await?;
+    let (x0, y0, h0) = w.points[0];
+    let mut b = c.batch();
+    b.push(vehicle::move_to_xy(
+        &ego.id,
+        ego.move_to(Point2::new(x0, y0), h0),
+    ));
+    b.step();
+    b.send().await?;
     let vars = [
         VAR_POSITION,
         VAR_ANGLE,
@@ -364,31 +365,8 @@ async fn tat_sumo(
         VAR_WIDTH,
         VAR_TYPE,
     ];
-    c.call(subscribe_context(
-        Domain::VEHICLE,
-        "ego",
-        Domain::VEHICLE,
-        cfg.range_m,
-        &vars,
-    ))
-    .await?;
-    c.call(subscribe_context(
-        Domain::VEHICLE,
-        "ego",
-        Domain::PERSON,
-        cfg.range_m,
-        &vars,
-    ))
-    .await?;
-    let tls = c.call(trafficlight::id_list()).await?;
-    for t in &tls {
-        c.call(subscribe(
-            Domain::TRAFFIC_LIGHT,
-            t,
-            &[TL_RED_YELLOW_GREEN_STATE],
-        ))
+    ego.subscribe_context(&mut c, cfg.range_m, &vars, &vars)
         .await?;
-    }
 
     let (mut n_ctx, mut n_states, mut veh_sum, mut per_sum, mut samples) =
         (0usize, 0usize, 0.0, 0.0, 0usize);
@@ -396,7 +374,10 @@ async fn tat_sumo(
     for k in 0..cfg.steps {
         let (x, y, h) = w.points[(k + 1) % w.points.len()];
         let mut b = c.batch();
-        b.push(vehicle::move_to_xy("ego", place(x, y, h)));
+        b.push(vehicle::move_to_xy(
+            &ego.id,
+            ego.move_to(Point2::new(x, y), h),
+        ));
         // Population sampled now and then, to report what the workload held.
         let counts =
             (k % 100 == 0).then(|| (b.push(vehicle::id_count()), b.push(person::id_count())));

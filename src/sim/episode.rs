@@ -1,5 +1,6 @@
 //! One route driven by one agent in a fresh SUMO.
 
+use super::ego::EgoLink;
 use super::observer::{sensor_seed, NoObserver, TickObserver, TickView};
 use super::snapshot::{world_from_subscriptions, CONTEXT_VARS_PERSON, CONTEXT_VARS_VEHICLE};
 use crate::agent::{Agent, AgentInput, RouteContext};
@@ -11,12 +12,9 @@ use crate::scenario::route_planner::{sparse_plan, RoutePlanner};
 use crate::scenario::{demand_xml, DemandConfig, DemandEdges, PlannedRoute, RouteSpec};
 use crate::score::{FinishInfo, Infraction, RouteCriteria, RouteRecord, RouteStatus};
 use crate::sensors::Sensing;
-use crate::traci::constants::TL_RED_YELLOW_GREEN_STATE;
-use crate::traci::subscription::{subscribe, subscribe_context, Domain};
-use crate::traci::vehicle::{self, AddVehicle, KeepRoute, MoveToXY};
-use crate::traci::{route, trafficlight, Sumo, SumoConfig, TraciError};
+use crate::traci::{Client, Sumo, SumoConfig, TraciError};
 use crate::units::{Meters, Seconds};
-use crate::world::Ego;
+use crate::world::{Ego, World};
 use std::path::PathBuf;
 use std::sync::Arc;
 use std::time::Instant;
@@ -30,8 +28,8 @@ pub const EGO_ID: &str = "ego";
 pub const EGO_MATCH_THRESHOLD_M: f64 = 10.0;
 /// Background vehicles closer than this to the ego when it appears are removed, metres.
 pub const SPAWN_CLEARANCE_M: f64 = 25.0;
-/// `vehicle.remove` reason: vaporized.
-const REMOVE_VAPORIZED: i8 = 3;
+/// The ego's SUMO vehicle type (written into the episode's `ego.rou.xml`).
+const EGO_TYPE: &str = "tat_ego";
 /// Radius of the ego's context subscriptions, metres: the actors the world holds.
 pub const CONTEXT_RANGE_M: f64 = 80.0;
 
@@ -161,272 +159,283 @@ pub async fn run_episode_observed(
     observer: &mut dyn TickObserver,
 ) -> Result<EpisodeOutcome, EpisodeError> {
     let wall = Instant::now();
-    let mut runner = EventRunner::new(net, plan, events)?;
-    let io = |source| EpisodeError::Io {
-        dir: cfg.work_dir.display().to_string(),
-        source,
-    };
-    std::fs::create_dir_all(&cfg.work_dir).map_err(io)?;
-    let route_seed = route_seed(cfg.seed, index);
-    let mut sumo_cfg = SumoConfig::new(&cfg.net_path);
-    sumo_cfg.seed = cfg.seed;
-    sumo_cfg.gui = cfg.gui;
-    let ego_file = cfg.work_dir.join("ego.rou.xml");
-    std::fs::write(
-        &ego_file,
-        format!(
-            // decel/emergencyDecel: SUMO's followers keep gaps for how hard a leader
-            // may brake, and the ego brakes as hard as its vehicle model allows.
-            "<routes>\n  <vType id=\"tat_ego\" vClass=\"passenger\" length=\"{}\" width=\"{}\" height=\"{}\" decel=\"8\" emergencyDecel=\"9\" color=\"1,0,0\"/>\n</routes>\n",
-            cfg.ego.length, cfg.ego.width, cfg.ego.height
-        ),
-    )
-    .map_err(io)?;
-    sumo_cfg.routes.push(ego_file);
-    if let Some(t) = &cfg.traffic {
-        let demand = DemandConfig {
-            vehicles: t.vehicles,
-            pedestrians: t.pedestrians,
-            duration_s: crate::score::criteria::route_timeout(plan.length).0 + 60.0,
-            seed: route_seed,
-            ..DemandConfig::default()
-        };
-        let edges = DemandEdges::from_net(net);
-        let demand = if edges.walk.is_empty() {
-            DemandConfig {
-                pedestrians: 0,
-                ..demand
-            }
-        } else {
-            demand
-        };
-        let path = cfg.work_dir.join("demand.rou.xml");
-        std::fs::write(&path, demand_xml(&edges, &demand)?).map_err(io)?;
-        sumo_cfg.routes.push(path);
-    }
-    sumo_cfg.routes.extend(cfg.extra_routes.iter().cloned());
-    sumo_cfg.additional.extend(cfg.additional.iter().cloned());
-    // tat-sumo decides collisions itself; SUMO must not teleport or remove anyone for
-    // a collision. Jams of SUMO's own traffic dissolve after 90 s (SUMO's default is
-    // 300 s, longer than the 180 s after which an ego stuck behind one is "blocked").
-    sumo_cfg.extra_args = [
-        "--collision.action",
-        "warn",
-        "--ignore-route-errors",
-        "true",
-        "--no-warnings",
-        "true",
-        "--time-to-teleport",
-        "90",
-        // The sublane model: SUMO's drivers see the ego's real lateral position (it is
-        // rarely on a lane's centre line) instead of a whole lane, and change lanes
-        // gradually, as CARLA's SUMO co-simulation runs it (it uses 0.25 m).
-        "--lateral-resolution",
-        "0.8",
-    ]
-    .iter()
-    .map(|s| s.to_string())
-    .collect();
-    if cfg.gui {
-        sumo_cfg
-            .extra_args
-            .extend(["--start".to_string(), "true".to_string()]);
-    }
-
-    let mut criteria = RouteCriteria::new(net, plan);
-    let mut driven = Vec::new();
-    let mut agent_errors = 0;
-    let sensing = match &cfg.sensing {
-        Some(s) => Some(s.clone()),
-        None if agent.sensors().any_rendered() || observer.wants(0).any_rendered() => {
-            tracing::info!(net = %cfg.net_path.display(), "building the net's scene for the sensors");
-            Some(Arc::new(Sensing::new(
-                net,
-                &Default::default(),
-                agent.rig().unwrap_or_default(),
-            )))
-        }
-        None => None,
-    };
-    let mut watch = Watch {
-        observer,
-        sensing: sensing.as_deref(),
-        route_seed,
-    };
-    let failure = drive(
-        net,
-        plan,
-        agent,
-        cfg,
-        &sumo_cfg,
-        &mut criteria,
-        &mut runner,
-        &mut driven,
-        &mut agent_errors,
-        &mut watch,
-    )
-    .await;
-    let record = criteria.clone().finish(FinishInfo {
-        index,
-        route_length: Meters(spec.keypoint_length()),
-        duration_system: Seconds(wall.elapsed().as_secs_f64()),
-        failure: failure.clone(),
-    });
-    if let Some(f) = failure {
-        tracing::warn!(route = %spec.id, status = f.as_str(), "route ended by a failure");
-    }
-    watch.observer.on_finish(&record);
-    Ok(EpisodeOutcome {
-        infractions: criteria.infractions().to_vec(),
-        record,
-        driven,
-        agent_errors,
-    })
+    let mut episode = Episode::new(net, plan, cfg, index, events)?;
+    let sumo_cfg = episode.sumo_config()?;
+    let failure = episode.drive(&sumo_cfg, agent, observer).await;
+    let outcome = episode.finish(spec, Seconds(wall.elapsed().as_secs_f64()), failure);
+    observer.on_finish(&outcome.record);
+    Ok(outcome)
 }
 
-/// The observer and what it needs to have sensors synthesised.
-struct Watch<'a> {
-    observer: &'a mut dyn TickObserver,
-    sensing: Option<&'a Sensing>,
+/// One route being driven: what the episode keeps from start to finish. Its steps are
+/// the methods, in order: [`sumo_config`](Self::sumo_config) (write SUMO's inputs),
+/// [`drive`](Self::drive) (start SUMO, insert the ego, subscribe, clear the spawn
+/// point, then tick until the route ends), [`finish`](Self::finish) (the record).
+pub struct Episode<'a> {
+    net: &'a Net,
+    plan: &'a PlannedRoute,
+    cfg: &'a EpisodeConfig,
+    index: usize,
     route_seed: u64,
+    ego: EgoLink,
+    criteria: RouteCriteria<'a>,
+    events: EventRunner,
+    /// The ego's centre, every tick.
+    driven: Vec<Point2>,
+    /// Ticks the agent failed on.
+    agent_errors: usize,
 }
 
-/// The tick loop; returns the failure that ended it, if any.
-#[allow(clippy::too_many_arguments)]
-async fn drive(
-    net: &Net,
-    plan: &PlannedRoute,
-    agent: &mut dyn Agent,
-    cfg: &EpisodeConfig,
-    sumo_cfg: &SumoConfig,
-    criteria: &mut RouteCriteria<'_>,
-    events: &mut EventRunner,
-    driven: &mut Vec<Point2>,
-    agent_errors: &mut usize,
-    watch: &mut Watch<'_>,
-) -> Option<RouteStatus> {
-    let crashed = |e: TraciError, sumo: Option<&mut Sumo>| {
-        let tail = sumo.map(|s| s.output_tail()).unwrap_or_default();
-        tracing::warn!(error = %e, sumo_output = %tail, "SUMO failed");
-        Some(RouteStatus::SimulationCrashed)
-    };
-    let (mut sumo, mut c) = match Sumo::start(sumo_cfg).await {
-        Ok(v) => v,
-        Err(e) => return crashed(e, None),
-    };
-    let first = plan.dense[0];
-    let mut state = EgoState::at_rest(Pose2::new(first.p.x, first.p.y, first.yaw));
-    let ego_edge = net.edge(net.lane(plan.steps[0].lane).edge).id.clone();
-    let setup = async {
-        c.call(route::add("tat_ego_route", &[ego_edge.as_str()]))
-            .await?;
-        let mut add = AddVehicle::on_route("tat_ego_route");
-        add.type_id = "tat_ego";
-        add.depart_pos = "0";
-        c.call(vehicle::add(EGO_ID, add)).await?;
-        c.call(vehicle::set_speed_mode(EGO_ID, 0)).await?;
-        c.call(vehicle::set_lane_change_mode(EGO_ID, 0)).await?;
-        let tls = c.call(trafficlight::id_list()).await?;
-        for t in &tls {
-            c.call(subscribe(
-                Domain::TRAFFIC_LIGHT,
-                t,
-                &[TL_RED_YELLOW_GREEN_STATE],
-            ))
-            .await?;
-        }
-        Ok::<_, TraciError>(())
-    };
-    if let Err(e) = setup.await {
-        return crashed(e, Some(&mut sumo));
+/// SUMO running with the ego in it, between two ticks.
+struct Live {
+    sumo: Sumo,
+    c: Client,
+    /// The vehicle model's state of the ego.
+    state: EgoState,
+    /// Simulation time of the world SUMO holds now, seconds.
+    time: f64,
+    /// Index of the dense route point the ego has reached.
+    progress: usize,
+}
+
+/// What the tick loop needs besides the episode: the agent, its route, the observer
+/// and the sensors.
+struct Driver<'d> {
+    agent: &'d mut dyn Agent,
+    observer: &'d mut dyn TickObserver,
+    sensing: Option<&'d Sensing>,
+    planner: RoutePlanner,
+    route: RouteContext<'d>,
+}
+
+/// How a tick ended.
+enum Tick {
+    /// Drive on.
+    Next,
+    /// The criteria ended the route.
+    Done,
+}
+
+impl<'a> Episode<'a> {
+    /// An episode of route `index` of a run configured by `cfg`; places the scripted
+    /// events on the route (no SUMO yet).
+    pub fn new(
+        net: &'a Net,
+        plan: &'a PlannedRoute,
+        cfg: &'a EpisodeConfig,
+        index: usize,
+        events: &[ScenarioSpec],
+    ) -> Result<Episode<'a>, EpisodeError> {
+        Ok(Episode {
+            net,
+            plan,
+            cfg,
+            index,
+            route_seed: route_seed(cfg.seed, index),
+            ego: EgoLink {
+                id: EGO_ID.to_string(),
+                length: Meters(cfg.ego.length),
+                match_threshold_m: EGO_MATCH_THRESHOLD_M,
+            },
+            criteria: RouteCriteria::new(net, plan),
+            events: EventRunner::new(net, plan, events)?,
+            driven: Vec::new(),
+            agent_errors: 0,
+        })
     }
 
-    let sparse = sparse_plan(plan, net);
-    // A planned route has at least one dense point, so its sparse plan is never empty.
-    let Some(mut planner) = RoutePlanner::transfuser(sparse.clone()) else {
-        return Some(RouteStatus::Failed);
-    };
-    let route_ctx = RouteContext {
-        net,
-        route: plan,
-        plan: &sparse,
-    };
-    agent.reset(&route_ctx);
-    let bicycle = KinematicBicycle::default();
-    let length = cfg.ego.length;
-    let place = |s: &EgoState| {
-        let (front, nav) = s.pose.to_sumo_front(Meters(length));
-        MoveToXY {
-            match_threshold: EGO_MATCH_THRESHOLD_M,
-            ..MoveToXY::new(front.x, front.y, nav.0, KeepRoute::EXACT)
+    /// Write the episode's SUMO inputs (the ego's vehicle type, the background demand)
+    /// into the work folder; the SUMO configuration that runs them.
+    pub fn sumo_config(&self) -> Result<SumoConfig, EpisodeError> {
+        let cfg = self.cfg;
+        let io = |source| EpisodeError::Io {
+            dir: cfg.work_dir.display().to_string(),
+            source,
+        };
+        std::fs::create_dir_all(&cfg.work_dir).map_err(io)?;
+        let mut sumo_cfg = SumoConfig::new(&cfg.net_path);
+        sumo_cfg.seed = cfg.seed;
+        sumo_cfg.gui = cfg.gui;
+        let ego_file = cfg.work_dir.join("ego.rou.xml");
+        std::fs::write(
+            &ego_file,
+            format!(
+                // decel/emergencyDecel: SUMO's followers keep gaps for how hard a leader
+                // may brake, and the ego brakes as hard as its vehicle model allows.
+                "<routes>\n  <vType id=\"{EGO_TYPE}\" vClass=\"passenger\" length=\"{}\" width=\"{}\" height=\"{}\" decel=\"8\" emergencyDecel=\"9\" color=\"1,0,0\"/>\n</routes>\n",
+                cfg.ego.length, cfg.ego.width, cfg.ego.height
+            ),
+        )
+        .map_err(io)?;
+        sumo_cfg.routes.push(ego_file);
+        if let Some(t) = &cfg.traffic {
+            let demand = DemandConfig {
+                vehicles: t.vehicles,
+                pedestrians: t.pedestrians,
+                duration_s: self.criteria.timeout().0 + 60.0,
+                seed: self.route_seed,
+                ..DemandConfig::default()
+            };
+            let edges = DemandEdges::from_net(self.net);
+            let demand = if edges.walk.is_empty() {
+                DemandConfig {
+                    pedestrians: 0,
+                    ..demand
+                }
+            } else {
+                demand
+            };
+            let path = cfg.work_dir.join("demand.rou.xml");
+            std::fs::write(&path, demand_xml(&edges, &demand)?).map_err(io)?;
+            sumo_cfg.routes.push(path);
         }
-    };
-    // Place the ego, step once, then subscribe around it (it must be in the net).
-    let placed = async {
-        let mut b = c.batch();
-        b.push(vehicle::move_to_xy(EGO_ID, place(&state)));
-        b.step();
-        b.send().await?;
-        c.call(subscribe_context(
-            Domain::VEHICLE,
-            EGO_ID,
-            Domain::VEHICLE,
-            CONTEXT_RANGE_M,
-            &CONTEXT_VARS_VEHICLE,
-        ))
-        .await?;
-        c.call(subscribe_context(
-            Domain::VEHICLE,
-            EGO_ID,
-            Domain::PERSON,
-            CONTEXT_RANGE_M,
-            &CONTEXT_VARS_PERSON,
-        ))
-        .await?;
-        let mut b = c.batch();
-        b.push(vehicle::move_to_xy(EGO_ID, place(&state)));
-        b.step();
-        b.send().await?;
-        Ok::<_, TraciError>(())
-    };
-    if let Err(e) = placed.await {
-        return crashed(e, Some(&mut sumo));
+        sumo_cfg.routes.extend(cfg.extra_routes.iter().cloned());
+        sumo_cfg.additional.extend(cfg.additional.iter().cloned());
+        // tat-sumo decides collisions itself; SUMO must not teleport or remove anyone for
+        // a collision. Jams of SUMO's own traffic dissolve after 90 s (SUMO's default is
+        // 300 s, longer than the 180 s after which an ego stuck behind one is "blocked").
+        sumo_cfg.extra_args = [
+            "--collision.action",
+            "warn",
+            "--ignore-route-errors",
+            "true",
+            "--no-warnings",
+            "true",
+            "--time-to-teleport",
+            "90",
+            // The sublane model: SUMO's drivers see the ego's real lateral position (it
+            // is rarely on a lane's centre line) instead of a whole lane, and change
+            // lanes gradually, as CARLA's SUMO co-simulation runs it (it uses 0.25 m).
+            "--lateral-resolution",
+            "0.8",
+        ]
+        .iter()
+        .map(|s| s.to_string())
+        .collect();
+        if cfg.gui {
+            sumo_cfg
+                .extra_args
+                .extend(["--start".to_string(), "true".to_string()]);
+        }
+        Ok(sumo_cfg)
     }
-    // The ego appears in running traffic: clear the cars already too close to it (as
-    // the leaderboard spawns the ego on a free spot), so nobody starts inside it or
-    // rams it before it can move.
-    let too_close: Vec<String> = c
-        .subscriptions()
-        .context(Domain::VEHICLE, EGO_ID, Domain::VEHICLE)
-        .map(|ctx| {
-            ctx.objects
-                .iter()
-                .filter(|(id, v)| {
-                    id != EGO_ID
-                        && v.point2(crate::traci::constants::VAR_POSITION)
-                            .is_some_and(|p| (p - state.pose.position()).norm() < SPAWN_CLEARANCE_M)
-                })
-                .map(|(id, _)| id.clone())
-                .collect()
-        })
-        .unwrap_or_default();
-    if !too_close.is_empty() {
-        tracing::debug!(removed = ?too_close, "cleared the ego's spawn point");
-        let mut b = c.batch();
-        for id in &too_close {
-            b.push(vehicle::remove(id, REMOVE_VAPORIZED));
+
+    /// The sensors' scene and rig: the configured one, or one built for this net
+    /// when the agent or the observer asks for rendered sensors.
+    fn sensing(&self, agent: &dyn Agent, observer: &dyn TickObserver) -> Option<Arc<Sensing>> {
+        match &self.cfg.sensing {
+            Some(s) => Some(s.clone()),
+            None if agent.sensors().any_rendered() || observer.wants(0).any_rendered() => {
+                tracing::info!(net = %self.cfg.net_path.display(), "building the net's scene for the sensors");
+                Some(Arc::new(Sensing::new(
+                    self.net,
+                    &Default::default(),
+                    agent.rig().unwrap_or_default(),
+                )))
+            }
+            None => None,
         }
-        b.push(vehicle::move_to_xy(EGO_ID, place(&state)));
-        b.step();
-        if let Err(e) = b.send().await {
+    }
+
+    /// Start SUMO, insert the ego at the route's start, subscribe, clear its spawn
+    /// point, then tick until the route ends. Returns the failure that ended it, if
+    /// any.
+    pub async fn drive(
+        &mut self,
+        sumo_cfg: &SumoConfig,
+        agent: &mut dyn Agent,
+        observer: &mut dyn TickObserver,
+    ) -> Option<RouteStatus> {
+        let sensing = self.sensing(agent, observer);
+        let (mut sumo, c) = match Sumo::start(sumo_cfg).await {
+            Ok(v) => v,
+            Err(e) => return crashed(e, None),
+        };
+        let sparse = sparse_plan(self.plan, self.net);
+        // A planned route has at least one dense point, so its sparse plan is never empty.
+        let Some(planner) = RoutePlanner::transfuser(sparse.clone()) else {
+            return Some(RouteStatus::Failed);
+        };
+        let first = self.plan.dense[0];
+        let mut live = Live {
+            sumo,
+            c,
+            state: EgoState::at_rest(Pose2::new(first.p.x, first.p.y, first.yaw)),
+            time: 2.0 * STEP_LENGTH_S,
+            progress: 0,
+        };
+        if let Err(e) = self.enter(&mut live).await {
+            sumo = live.sumo;
             return crashed(e, Some(&mut sumo));
         }
+        let route = RouteContext {
+            net: self.net,
+            route: self.plan,
+            plan: &sparse,
+        };
+        agent.reset(&route);
+        let mut driver = Driver {
+            agent,
+            observer,
+            sensing: sensing.as_deref(),
+            planner,
+            route,
+        };
+        let max_ticks = ((self.criteria.timeout().0 + 10.0) / STEP_LENGTH_S) as u64;
+        for tick in 0..max_ticks {
+            match self.tick(&mut live, &mut driver, tick).await {
+                Ok(Tick::Next) => {}
+                Ok(Tick::Done) => return None,
+                Err(e) => return crashed(e, Some(&mut live.sumo)),
+            }
+        }
+        let _ = live.c.close().await;
+        None
     }
 
-    let mut time = 2.0 * STEP_LENGTH_S;
-    let mut progress = 0usize;
-    let max_ticks = ((criteria.timeout().0 + 10.0) / STEP_LENGTH_S) as usize;
-    for tick in 0..max_ticks as u64 {
+    /// Insert the ego, subscribe to the lights, place it and step, subscribe to its
+    /// context, and clear its spawn point: SUMO then holds the world of tick 0 (two
+    /// steps in).
+    async fn enter(&self, live: &mut Live) -> Result<(), TraciError> {
+        let c = &mut live.c;
+        let ego_edge = &self
+            .net
+            .edge(self.net.lane(self.plan.steps[0].lane).edge)
+            .id;
+        self.ego.insert(c, ego_edge, Some(EGO_TYPE)).await?;
+        EgoLink::subscribe_lights(c).await?;
+        // Place the ego, step once, then subscribe around it (it must be in the net).
+        self.ego.place_and_step(c, &live.state.pose).await?;
+        self.ego
+            .subscribe_context(
+                c,
+                CONTEXT_RANGE_M,
+                &CONTEXT_VARS_VEHICLE,
+                &CONTEXT_VARS_PERSON,
+            )
+            .await?;
+        self.ego.place_and_step(c, &live.state.pose).await?;
+        let removed = self
+            .ego
+            .clear_spawn(c, &live.state.pose, SPAWN_CLEARANCE_M)
+            .await?;
+        if !removed.is_empty() {
+            tracing::debug!(?removed, "cleared the ego's spawn point");
+        }
+        Ok(())
+    }
+
+    /// One tick: read the world SUMO left, score it, let the agent decide, move the
+    /// ego with the vehicle model, and send its placement, the scripted events'
+    /// commands and the step in one message.
+    async fn tick(
+        &mut self,
+        live: &mut Live,
+        d: &mut Driver<'_>,
+        tick: u64,
+    ) -> Result<Tick, TraciError> {
+        let (plan, cfg) = (self.plan, self.cfg);
+        let state = &mut live.state;
         let ego = Ego {
             pose: state.pose,
             speed: state.speed,
@@ -434,9 +443,10 @@ async fn drive(
             width: cfg.ego.width,
             height: cfg.ego.height,
         };
-        let world = world_from_subscriptions(time, EGO_ID, ego, c.subscriptions());
-        driven.push(state.pose.position());
-        let outcome = criteria.tick(&world);
+        let time = live.time;
+        let world = world_from_subscriptions(time, EGO_ID, ego, live.c.subscriptions());
+        self.driven.push(state.pose.position());
+        let outcome = self.criteria.tick(&world);
         if let Some(every) = cfg.progress_every_s {
             if ((time / STEP_LENGTH_S).round() as u64)
                 .is_multiple_of((every / STEP_LENGTH_S).round().max(1.0) as u64)
@@ -445,41 +455,22 @@ async fn drive(
                     "route {}: {:.0} s, RC {:.1} %, {:.1} m/s, {} infractions",
                     plan.id,
                     time,
-                    criteria.route_completion().0,
+                    self.criteria.route_completion().0,
                     state.speed,
-                    criteria.infractions().len()
+                    self.criteria.infractions().len()
                 );
             }
         }
         for inf in &outcome.infractions {
-            // Who was where, for people reading logs (TAT_SUMO_LOG=debug).
-            let near: Vec<String> = world
-                .actors
-                .iter()
-                .filter(|a| (a.pose.position() - world.ego.pose.position()).norm() < 8.0)
-                .map(|a| {
-                    let rel = world.ego.pose.world_to_ego(a.pose.position());
-                    format!(
-                        "{} at ({:.1}, {:.1}) ego frame, {:.1} m/s, heading {:.0} deg rel",
-                        a.id,
-                        rel.x,
-                        rel.y,
-                        a.speed,
-                        crate::units::Radians(a.pose.yaw - world.ego.pose.yaw)
-                            .wrapped()
-                            .degrees()
-                    )
-                })
-                .collect();
-            tracing::debug!(time, ego_speed = world.ego.speed, kind = inf.kind.key(), message = %inf.message, near = ?near, "infraction");
+            log_infraction(&world, inf);
         }
         if outcome.terminate.is_some() {
-            return None;
+            return Ok(Tick::Done);
         }
-        let (target, command) = planner.run_step_ego(&state.pose);
-        let want = agent.sensors().union(watch.observer.wants(tick));
-        let seed = sensor_seed(watch.route_seed, tick);
-        let observation = match watch.sensing {
+        let (target, command) = d.planner.run_step_ego(&state.pose);
+        let want = d.agent.sensors().union(d.observer.wants(tick));
+        let seed = sensor_seed(self.route_seed, tick);
+        let observation = match d.sensing {
             Some(s) if want.any_rendered() => Some(s.observe(&world, want, seed)),
             _ => None,
         };
@@ -489,19 +480,19 @@ async fn drive(
             target,
             command,
             world: &world,
-            route: route_ctx,
+            route: d.route,
             observation: observation.as_ref(),
         };
-        let output = match agent.run_step(&input) {
+        let output = match d.agent.run_step(&input) {
             Ok(out) => Some(out),
             Err(e) => {
-                *agent_errors += 1;
+                self.agent_errors += 1;
                 tracing::warn!(error = %e, "agent failed; braking");
                 None
             }
         };
         let control = output.as_ref().map_or(Control::STOP, |o| o.control);
-        watch.observer.on_tick(&TickView {
+        d.observer.on_tick(&TickView {
             tick,
             world: &world,
             target,
@@ -510,29 +501,79 @@ async fn drive(
             output: output.as_ref(),
             observation: observation.as_ref(),
             plan,
-            progress,
+            progress: live.progress,
             sensor_seed: seed,
         });
-        bicycle.step(&mut state, &control, Seconds(STEP_LENGTH_S));
-        progress = route_progress(plan, progress, state.pose.position());
-        let mut b = c.batch();
-        b.push(vehicle::move_to_xy(EGO_ID, place(&state)));
-        let scripted = events.tick(&mut b, plan.dense[progress].s, time);
+        KinematicBicycle::default().step(state, &control, Seconds(STEP_LENGTH_S));
+        live.progress = route_progress(plan, live.progress, state.pose.position());
+        let mut b = live.c.batch();
+        self.ego.place(&mut b, &state.pose);
+        let scripted = self.events.tick(&mut b, plan.dense[live.progress].s, time);
         b.step();
-        match b.send().await {
-            Ok(mut reply) => {
-                for h in scripted {
-                    if let Err(e) = reply.get(h) {
-                        tracing::debug!(error = %e, "a scripted event's command was refused");
-                    }
-                }
+        let mut reply = b.send().await?;
+        for h in scripted {
+            if let Err(e) = reply.get(h) {
+                tracing::debug!(error = %e, "a scripted event's command was refused");
             }
-            Err(e) => return crashed(e, Some(&mut sumo)),
         }
-        time += STEP_LENGTH_S;
+        live.time += STEP_LENGTH_S;
+        Ok(Tick::Next)
     }
-    let _ = c.close().await;
-    None
+
+    /// The route's record and what the episode collected.
+    pub fn finish(
+        self,
+        spec: &RouteSpec,
+        duration_system: Seconds,
+        failure: Option<RouteStatus>,
+    ) -> EpisodeOutcome {
+        let record = self.criteria.clone().finish(FinishInfo {
+            index: self.index,
+            route_length: Meters(spec.keypoint_length()),
+            duration_system,
+            failure: failure.clone(),
+        });
+        if let Some(f) = failure {
+            tracing::warn!(route = %spec.id, status = f.as_str(), "route ended by a failure");
+        }
+        EpisodeOutcome {
+            infractions: self.criteria.infractions().to_vec(),
+            record,
+            driven: self.driven,
+            agent_errors: self.agent_errors,
+        }
+    }
+}
+
+/// SUMO failed: log its output's tail; the route's record says it crashed.
+fn crashed(e: TraciError, sumo: Option<&mut Sumo>) -> Option<RouteStatus> {
+    let tail = sumo.map(|s| s.output_tail()).unwrap_or_default();
+    tracing::warn!(error = %e, sumo_output = %tail, "SUMO failed");
+    Some(RouteStatus::SimulationCrashed)
+}
+
+/// Who was where when an infraction happened, for people reading logs
+/// (`TAT_SUMO_LOG=debug`).
+fn log_infraction(world: &World, inf: &Infraction) {
+    let near: Vec<String> = world
+        .actors
+        .iter()
+        .filter(|a| (a.pose.position() - world.ego.pose.position()).norm() < 8.0)
+        .map(|a| {
+            let rel = world.ego.pose.world_to_ego(a.pose.position());
+            format!(
+                "{} at ({:.1}, {:.1}) ego frame, {:.1} m/s, heading {:.0} deg rel",
+                a.id,
+                rel.x,
+                rel.y,
+                a.speed,
+                crate::units::Radians(a.pose.yaw - world.ego.pose.yaw)
+                    .wrapped()
+                    .degrees()
+            )
+        })
+        .collect();
+    tracing::debug!(time = world.time, ego_speed = world.ego.speed, kind = inf.kind.key(), message = %inf.message, near = ?near, "infraction");
 }
 
 /// Index of the dense-route point nearest to `p`, searched a little ahead of the last

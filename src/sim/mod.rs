@@ -6,13 +6,15 @@
 //! other commands): read the world left by the previous step → criteria → agent →
 //! vehicle model → queue the ego's placement (and scripted events) → step.
 
+mod ego;
 mod episode;
 mod observer;
 mod snapshot;
 
+pub use ego::EgoLink;
 pub use episode::{
-    route_seed, run_episode, run_episode_observed, EgoSpec, EpisodeConfig, EpisodeError,
-    EpisodeOutcome, TrafficConfig,
+    route_seed, run_episode, run_episode_observed, EgoSpec, Episode, EpisodeConfig, EpisodeError,
+    EpisodeOutcome, TrafficConfig, CONTEXT_RANGE_M, EGO_ID, EGO_MATCH_THRESHOLD_M,
 };
 pub use observer::{sensor_seed, NoObserver, TickObserver, TickView};
 pub use snapshot::{world_from_subscriptions, CONTEXT_VARS_PERSON, CONTEXT_VARS_VEHICLE};
