@@ -12,23 +12,25 @@
 //! | --- | --- |
 //! | 0 | [`units`], [`provision`] |
 //! | 1 | [`geom`] |
-//! | 2 | [`traci`], [`net`], [`world`] |
-//! | 3 | [`scenario`], [`control`], [`model`] |
-//! | 4 | [`sensors`], [`score`] |
-//! | 5 | [`dataset`], [`plot`] |
-//! | 6 | [`agent`], [`train`] |
-//! | 7 | [`sim`] |
-//! | 8 | [`eval`], [`record`] |
-//! | 9 | [`bench`](mod@bench) |
-//! | 10 | [`cli`] |
+//! | 2 | [`world`] |
+//! | 3 | [`traci`], [`net`] |
+//! | 4 | [`scenario`], [`control`], [`model`] |
+//! | 5 | [`sensors`], [`score`] |
+//! | 6 | [`dataset`], [`plot`] |
+//! | 7 | [`agent`], [`train`] |
+//! | 8 | [`sim`] |
+//! | 9 | [`eval`], [`record`] |
+//! | 10 | [`bench`](mod@bench) |
+//! | 11 | [`cli`] |
 //!
 //! - [`units`]: unit newtypes; [`provision`]: where the project's files and SUMO live.
 //! - [`geom`]: poses, polylines and frame conversions.
+//! - [`world`]: one tick's snapshot (ego, actors as boxes, light states) and SUMO's
+//!   link states.
 //! - [`traci`]: the TraCI wire codec, an async connection, domains, subscriptions,
 //!   and the `sumo` launcher.
 //! - [`net`]: the road network read from any `.net.xml`, its spatial index and
 //!   lane-level routing; building the shipped towns.
-//! - [`world`]: one tick's snapshot (ego, actors as boxes, light states).
 //! - [`scenario`]: route files (leaderboard XML), route generation, the route planner
 //!   (dense route, sparse plan, target points and commands), traffic demand,
 //!   scripted events as data.

@@ -61,6 +61,113 @@ impl Ego {
     }
 }
 
+/// The state of one link (a lane-to-lane connection through a junction), in SUMO's
+/// alphabet: what a traffic light shows for it (one character per link index of the
+/// light's state string) or, for an unsignalised link, the right of way the net gives
+/// it (a `<connection>`'s `state`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum LinkState {
+    /// `G`: green, priority.
+    GreenMajor,
+    /// `g`: green, yielding to priority streams (e.g. a left turn across oncoming).
+    GreenMinor,
+    /// `r`
+    Red,
+    /// `u`: red-yellow (about to turn green).
+    RedYellow,
+    /// `Y`
+    YellowMajor,
+    /// `y`
+    YellowMinor,
+    /// `o`: off, blinking (yield).
+    OffBlinking,
+    /// `O`: off, no signal (priority to the right applies).
+    OffNoSignal,
+    /// `M`: a priority link.
+    Major,
+    /// `m`: a link that yields.
+    Minor,
+    /// `=`: all links equal (right before left).
+    Equal,
+    /// `s`: stop, then go (a stop sign).
+    Stop,
+    /// `w`: all-way stop.
+    AllwayStop,
+    /// `Z`: zipper merge.
+    Zipper,
+    /// `-`: a dead end.
+    DeadEnd,
+}
+
+impl LinkState {
+    /// The state SUMO writes as `c`; `None` for a character outside its alphabet.
+    pub fn from_char(c: char) -> Option<LinkState> {
+        Some(match c {
+            'G' => LinkState::GreenMajor,
+            'g' => LinkState::GreenMinor,
+            'r' => LinkState::Red,
+            'u' => LinkState::RedYellow,
+            'Y' => LinkState::YellowMajor,
+            'y' => LinkState::YellowMinor,
+            'o' => LinkState::OffBlinking,
+            'O' => LinkState::OffNoSignal,
+            'M' => LinkState::Major,
+            'm' => LinkState::Minor,
+            '=' => LinkState::Equal,
+            's' => LinkState::Stop,
+            'w' => LinkState::AllwayStop,
+            'Z' => LinkState::Zipper,
+            '-' => LinkState::DeadEnd,
+            _ => return None,
+        })
+    }
+
+    /// The character SUMO writes for it.
+    pub fn as_char(self) -> char {
+        match self {
+            LinkState::GreenMajor => 'G',
+            LinkState::GreenMinor => 'g',
+            LinkState::Red => 'r',
+            LinkState::RedYellow => 'u',
+            LinkState::YellowMajor => 'Y',
+            LinkState::YellowMinor => 'y',
+            LinkState::OffBlinking => 'o',
+            LinkState::OffNoSignal => 'O',
+            LinkState::Major => 'M',
+            LinkState::Minor => 'm',
+            LinkState::Equal => '=',
+            LinkState::Stop => 's',
+            LinkState::AllwayStop => 'w',
+            LinkState::Zipper => 'Z',
+            LinkState::DeadEnd => '-',
+        }
+    }
+
+    /// Every state, in SUMO's order.
+    pub const ALL: [LinkState; 15] = [
+        LinkState::GreenMajor,
+        LinkState::GreenMinor,
+        LinkState::Red,
+        LinkState::RedYellow,
+        LinkState::YellowMajor,
+        LinkState::YellowMinor,
+        LinkState::OffBlinking,
+        LinkState::OffNoSignal,
+        LinkState::Major,
+        LinkState::Minor,
+        LinkState::Equal,
+        LinkState::Stop,
+        LinkState::AllwayStop,
+        LinkState::Zipper,
+        LinkState::DeadEnd,
+    ];
+
+    /// A stop sign: stop, or all-way stop.
+    pub fn is_stop_sign(self) -> bool {
+        matches!(self, LinkState::Stop | LinkState::AllwayStop)
+    }
+}
+
 /// One tick's snapshot.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct World {
@@ -74,9 +181,9 @@ pub struct World {
 }
 
 impl World {
-    /// The state character of link `index` of light `tls`, if known.
-    pub fn link_state(&self, tls: &str, index: u32) -> Option<char> {
-        self.lights.get(tls)?.chars().nth(index as usize)
+    /// The state of link `index` of light `tls`, if known.
+    pub fn link_state(&self, tls: &str, index: u32) -> Option<LinkState> {
+        LinkState::from_char(self.lights.get(tls)?.chars().nth(index as usize)?)
     }
 }
 
@@ -92,6 +199,32 @@ pub fn box_corners(pose: &Pose2, length: f64, width: f64) -> [Point2; 4] {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn link_states_round_trip_through_sumo_characters() {
+        for s in LinkState::ALL {
+            assert_eq!(LinkState::from_char(s.as_char()), Some(s));
+        }
+        assert_eq!(LinkState::from_char('x'), None);
+        let mut w = World {
+            time: 0.0,
+            ego: Ego {
+                pose: Pose2::new(0.0, 0.0, 0.0),
+                speed: 0.0,
+                length: 4.0,
+                width: 2.0,
+                height: 1.5,
+            },
+            actors: Vec::new(),
+            lights: BTreeMap::new(),
+        };
+        w.lights.insert("J1".into(), "GrS".into());
+        assert_eq!(w.link_state("J1", 0), Some(LinkState::GreenMajor));
+        assert_eq!(w.link_state("J1", 1), Some(LinkState::Red));
+        assert_eq!(w.link_state("J1", 2), None, "S is not SUMO's");
+        assert_eq!(w.link_state("J1", 3), None);
+        assert_eq!(w.link_state("J2", 0), None);
+    }
 
     #[test]
     fn corners_of_a_north_facing_box() {

@@ -274,7 +274,7 @@ fn rolling_through_a_stop_sign_is_one_stop_infraction_per_sign() {
                 .filter(|s| {
                     net.connections()
                         .iter()
-                        .any(|c| c.via == Some(s.lane) && matches!(c.state, 's' | 'w'))
+                        .any(|c| c.via == Some(s.lane) && c.state.is_stop_sign())
                 })
                 .count()
                 == 1

@@ -40,7 +40,7 @@ use crate::net::{Direction, EdgeFunction, Net, StepKind};
 use crate::scenario::PlannedRoute;
 use crate::sensors::Sensors;
 use crate::units::{MetersPerSecond, Radians};
-use crate::world::{ActorKind, World};
+use crate::world::{ActorKind, LinkState, World};
 
 /// The expert's constants. `Default` is tuned for the tat-sumo towns (urban, 20 Hz).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -205,10 +205,10 @@ enum Rule {
     Light {
         tls: String,
         link: u32,
-        fallback: char,
+        fallback: LinkState,
     },
     /// An unsignalised link with the net's state.
-    Sign(char),
+    Sign(LinkState),
 }
 
 /// A junction entry on the route: where its stop line is and what governs it.
@@ -632,14 +632,16 @@ impl ExpertAgent {
             match state {
                 // Red (or red-yellow), unless too close to stop even hard or
                 // committed on yellow: then going on is the lesser evil.
-                'r' | 'u' if can_stop_hard && !self.memory.committed[ci] => {
+                LinkState::Red | LinkState::RedYellow
+                    if can_stop_hard && !self.memory.committed[ci] =>
+                {
                     out.push(Obstacle {
                         s_stop,
                         v: 0.0,
                         hazard: Hazard::RedLight(tls_id),
                     });
                 }
-                'y' | 'Y' => {
+                LinkState::YellowMinor | LinkState::YellowMajor => {
                     if self.memory.committed[ci] {
                     } else if can_stop_comfort {
                         out.push(Obstacle {
@@ -658,7 +660,7 @@ impl ExpertAgent {
                         });
                     }
                 }
-                's' | 'w' => {
+                LinkState::Stop | LinkState::AllwayStop => {
                     if self.memory.stop_done[ci] {
                         continue;
                     }
@@ -690,12 +692,15 @@ impl ExpertAgent {
                         hazard: Hazard::StopSign,
                     });
                 }
-                'g' | 'm' | '=' | 'o' => {
+                LinkState::GreenMinor
+                | LinkState::Minor
+                | LinkState::Equal
+                | LinkState::OffBlinking => {
                     let left = matches!(
                         c.dir,
                         Direction::Left | Direction::PartLeft | Direction::Turn
                     );
-                    if state == 'g' && !left {
+                    if state == LinkState::GreenMinor && !left {
                         continue;
                     }
                     let waited = match self.memory.yield_since {
@@ -703,7 +708,7 @@ impl ExpertAgent {
                         _ => 0.0,
                     };
                     let approaching = waited < cfg.yield_max_wait_s;
-                    let oncoming_only = state == 'g';
+                    let oncoming_only = state == LinkState::GreenMinor;
                     if can_stop_hard && yield_conflict(c, world, &cfg, oncoming_only, approaching) {
                         if speed < cfg.stopped_speed_m_s
                             && !matches!(self.memory.yield_since, Some((i, _)) if i == ci)

@@ -45,6 +45,7 @@ pub use vclass::{admits, VClass, VClassSet};
 
 use crate::geom::{Point2, PolyLine};
 use crate::units::{Meters, MetersPerSecond, Seconds};
+use crate::world::LinkState;
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
@@ -248,8 +249,9 @@ pub struct Connection {
     /// Second index (`linkIndex2`), for the reverse direction of a crossing.
     pub link_index2: Option<u32>,
     pub dir: Direction,
-    /// Link state as SUMO writes it (`M` major, `m` minor, `=`, `s`, `w`, `o`, `O`, …).
-    pub state: char,
+    /// The right of way the net gives the link (`state`: major, minor, equal, stop,
+    /// all-way stop, off, …).
+    pub state: LinkState,
     /// Extra restrictions from the connection's own `allow`/`disallow`.
     pub permissions: VClassSet,
 }

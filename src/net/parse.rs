@@ -504,9 +504,17 @@ pub(super) fn parse(text: &str, path: &Path) -> Result<Net> {
         let state_text = cx.req(node, "state")?;
         let mut chars = state_text.chars();
         let state = match (chars.next(), chars.next()) {
-            (Some(c), None) => c,
-            _ => return Err(cx.invalid(node, "state", "one link-state character", state_text)),
-        };
+            (Some(c), None) => LinkState::from_char(c),
+            _ => None,
+        }
+        .ok_or_else(|| {
+            cx.invalid(
+                node,
+                "state",
+                "one link-state character of G g r u Y y o O M m = s w Z -",
+                state_text,
+            )
+        })?;
         let permissions =
             if node.attribute("allow").is_some() || node.attribute("disallow").is_some() {
                 cx.permissions(node)?

@@ -57,7 +57,7 @@ use crate::geom::{Point2, Vector2};
 use crate::net::{ConnectionId, EdgeFunction, Lane, LaneId, Net, TlsId, VClass};
 use crate::scenario::PlannedRoute;
 use crate::units::{Meters, Percent, Seconds};
-use crate::world::{ActorKind, World};
+use crate::world::{ActorKind, LinkState, World};
 use std::collections::BTreeSet;
 
 // RouteCompletionTest
@@ -540,7 +540,7 @@ impl RedLights {
                 continue;
             };
             let tls_name = &net.traffic_light(tls).id;
-            if world.link_state(tls_name, index) != Some('r') {
+            if world.link_state(tls_name, index) != Some(LinkState::Red) {
                 continue;
             }
             if self.last_red_light == Some(tls) {
@@ -617,7 +617,7 @@ impl StopSigns {
                 net.edge(lane.edge).function == EdgeFunction::Normal
                     && net
                         .outgoing(id)
-                        .any(|c| c.tls.is_none() && matches!(c.state, 's' | 'w'))
+                        .any(|c| c.tls.is_none() && c.state.is_stop_sign())
             })
             .map(|id| {
                 let shape = &net.lane(id).shape;

@@ -15,6 +15,7 @@ use super::ground::{GroundMap, SIDEWALK_HEIGHT_M};
 use super::{Class, Rgb};
 use crate::geom::{Point2, Vector2};
 use crate::net::{Direction, EdgeFunction, Lane, LaneId, Net, VClass};
+use crate::world::LinkState;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use rstar::primitives::{GeomWithData, Rectangle};
@@ -101,13 +102,12 @@ pub enum Lamp {
 }
 
 impl Lamp {
-    /// The lamp for a SUMO link state character (`rRyYgGuUsoO`): `u` (red-yellow) and
-    /// `s` (stop, used as red) show red.
-    pub fn from_state(c: Option<char>) -> Lamp {
-        match c {
-            Some('r' | 'R' | 'u' | 'U' | 's') => Lamp::Red,
-            Some('y' | 'Y') => Lamp::Yellow,
-            Some('g' | 'G') => Lamp::Green,
+    /// The lamp a link state lights: red-yellow and stop (used as red) show red.
+    pub fn from_state(state: Option<LinkState>) -> Lamp {
+        match state {
+            Some(LinkState::Red | LinkState::RedYellow | LinkState::Stop) => Lamp::Red,
+            Some(LinkState::YellowMinor | LinkState::YellowMajor) => Lamp::Yellow,
+            Some(LinkState::GreenMinor | LinkState::GreenMajor) => Lamp::Green,
             _ => Lamp::Off,
         }
     }
@@ -366,7 +366,7 @@ fn stop_control(net: &Net, lane: &Lane) -> Option<StopControl> {
         if c.tls.is_some() {
             return Some(StopControl::TrafficLight);
         }
-        if matches!(c.state, 's' | 'w') {
+        if c.state.is_stop_sign() {
             out = Some(StopControl::StopSign);
         }
     }

@@ -539,7 +539,7 @@ fn full_stop_at_stop_signs_then_goes() {
         let signs: Vec<f64> = cache
             .crossings
             .iter()
-            .filter(|c| matches!(c.rule, Rule::Sign('s' | 'w')))
+            .filter(|c| matches!(c.rule, Rule::Sign(s) if s.is_stop_sign()))
             .map(|c| c.s_line)
             .collect();
         if signs.is_empty() {
