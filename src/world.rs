@@ -7,6 +7,7 @@
 //! snapshot is built, with [`Pose2::from_sumo_front`]).
 
 use crate::geom::{Point2, Pose2, Vector2};
+use crate::units::Seconds;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 
@@ -171,8 +172,8 @@ impl LinkState {
 /// One tick's snapshot.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct World {
-    /// Simulation time, seconds.
-    pub time: f64,
+    /// Simulation time.
+    pub time: Seconds,
     pub ego: Ego,
     /// Other actors, sorted by id.
     pub actors: Vec<Actor>,
@@ -207,7 +208,7 @@ mod tests {
         }
         assert_eq!(LinkState::from_char('x'), None);
         let mut w = World {
-            time: 0.0,
+            time: Seconds(0.0),
             ego: Ego {
                 pose: Pose2::new(0.0, 0.0, 0.0),
                 speed: 0.0,

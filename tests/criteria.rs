@@ -15,7 +15,6 @@ use tat_sumo::scenario::{
 };
 use tat_sumo::score::{InfractionKind, RouteRecord};
 use tat_sumo::sensors::Sensors;
-use tat_sumo::units::MetersPerSecond;
 
 /// Follows a dense route (its own, or the episode's) at `speed`, `offset` metres to
 /// the left of it, seeing nothing.
@@ -95,7 +94,7 @@ impl Agent for Blind {
         let wps: Vec<Point2> = (1..=4)
             .map(|k| pose.world_to_ego(line.point_at(here + self.speed * 0.5 * k as f64)))
             .collect();
-        let control = self.ctl.step(&wps, MetersPerSecond(input.speed));
+        let control = self.ctl.step(&wps, input.speed);
         Ok(AgentOutput {
             control,
             waypoints: wps,

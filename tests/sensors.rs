@@ -68,7 +68,7 @@ fn flat_scene(net: &Net) -> Scene {
 
 fn world(ego: Pose2, actors: Vec<Actor>) -> World {
     World {
-        time: 0.0,
+        time: tat_sumo::units::Seconds(0.0),
         ego: Ego {
             pose: ego,
             speed: 0.0,

@@ -155,7 +155,7 @@ impl Agent for KillSumo {
         self.kill = route.route.id == "0";
     }
     fn run_step(&mut self, input: &AgentInput<'_>) -> Result<AgentOutput, AgentError> {
-        if self.kill && input.time > 2.0 {
+        if self.kill && input.time.0 > 2.0 {
             let pattern = self.work_dir.join("route_0").display().to_string();
             let _ = std::process::Command::new("pkill")
                 .args(["-KILL", "-f", &pattern])

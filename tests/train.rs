@@ -106,7 +106,7 @@ fn train_resume_and_drive_with_the_model() {
     // waypoints, a control; without sensors it fails (the runner brakes), not panics.
     use tat_sumo::agent::neural::NeuralAgent;
     use tat_sumo::agent::{Agent, AgentInput, RouteContext};
-    let mut agent = NeuralAgent::load("tat-ct", &model, 1).unwrap();
+    let mut agent = NeuralAgent::load(tat_sumo::agent::AgentKind::TatCt, &model, 1).unwrap();
     let net = tat_sumo::net::Net::from_file(root().join("sumo-nets/town02.net.xml")).unwrap();
     let routes = tat_sumo::scenario::RouteFile::read(
         &one_route(tmp.path()),
@@ -131,8 +131,8 @@ fn train_resume_and_drive_with_the_model() {
     let obs = sensing.observe(&frame.world, agent.sensors(), 0);
     assert_eq!(obs.camera.as_ref().unwrap().width, 128);
     let mut input = AgentInput {
-        time: 0.0,
-        speed: 0.0,
+        time: tat_sumo::units::Seconds(0.0),
+        speed: tat_sumo::units::MetersPerSecond(0.0),
         target: frame.target,
         command: frame.command,
         world: &frame.world,
@@ -146,7 +146,7 @@ fn train_resume_and_drive_with_the_model() {
         .iter()
         .all(|p| p.x.is_finite() && p.y.is_finite()));
     assert!(out.control.throttle.is_finite() && out.control.steer.abs() <= 1.0);
-    let mut fresh = NeuralAgent::load("tat-ct", &model, 1).unwrap();
+    let mut fresh = NeuralAgent::load(tat_sumo::agent::AgentKind::TatCt, &model, 1).unwrap();
     fresh.reset(&ctx);
     input.observation = None;
     assert!(fresh.run_step(&input).is_err());

@@ -891,7 +891,7 @@ impl Agent for ExpertAgent {
         }
         let world = input.world;
         let pose = world.ego.pose;
-        let speed = input.speed;
+        let speed = input.speed.0;
         if !(pose.x.is_finite() && pose.y.is_finite() && pose.yaw.is_finite()) {
             return Err(self.error(format!("non-finite ego pose {pose:?}")));
         }
@@ -900,7 +900,7 @@ impl Agent for ExpertAgent {
         }
 
         let (s_ego, lateral) = self.project(pose.position());
-        let obstacles = self.obstacles(world, input.time, speed);
+        let obstacles = self.obstacles(world, input.time.0, speed);
         let r = self.route.as_ref().expect("checked above");
         let b = cfg.comfort_decel_m_s2;
         let end = r.end_s();

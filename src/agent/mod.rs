@@ -5,6 +5,8 @@
 //!   junction speeds, gaps, pedestrians, lights, stop signs, yielding); its
 //!   waypoints are the training targets.
 //! - [`neural`]: trained models (TAT, GRU, CILRS) driving from the sensors.
+//! - [`AgentKind`], [`AgentSpec`], [`build`]: which agent a name means, and the one
+//!   place that makes agents.
 //!
 //! The route planner giving target points and commands is `scenario`'s
 //! ([`RoutePlanner`](crate::scenario::RoutePlanner)).
@@ -14,13 +16,17 @@
 //! frame.
 
 pub mod expert;
+mod kind;
 pub mod neural;
+
+pub use kind::{build, factory, AgentKind, AgentSpec, BuildError, MODEL_EVERY_TICKS};
 
 use crate::control::Control;
 use crate::geom::Point2;
 use crate::net::Net;
 use crate::scenario::{PlanPoint, PlannedRoute, RoadOption};
 use crate::sensors::Sensors;
+use crate::units::{MetersPerSecond, Seconds};
 use crate::world::World;
 
 /// What an agent is told when a route starts.
@@ -36,10 +42,10 @@ pub struct RouteContext<'a> {
 /// One tick's input.
 #[derive(Clone, Copy)]
 pub struct AgentInput<'a> {
-    /// Simulation time, seconds.
-    pub time: f64,
-    /// The ego's speed, m/s (the speedometer).
-    pub speed: f64,
+    /// Simulation time.
+    pub time: Seconds,
+    /// The ego's speed (the speedometer).
+    pub speed: MetersPerSecond,
     /// The next target point of the route planner, ego frame (x forward, y left), m.
     pub target: Point2,
     /// The navigation command that goes with it.

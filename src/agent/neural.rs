@@ -12,6 +12,7 @@
 //! A failed forward pass or a non-finite output is an [`AgentError`]: the runner
 //! brakes the ego and counts it; nothing panics.
 
+use super::AgentKind;
 use super::{Agent, AgentError, AgentInput, AgentOutput, RouteContext};
 use crate::control::{Control, WaypointController};
 use crate::geom::Point2;
@@ -21,7 +22,7 @@ use crate::sensors::Sensors;
 use crate::sensors::{SensorRig, RIG_FILE};
 use crate::units::MetersPerSecond;
 use candle_core::{Device, Tensor};
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 /// What stops a model directory from becoming an agent.
 #[derive(Debug, thiserror::Error)]
@@ -136,9 +137,9 @@ pub struct NeuralAgent {
 }
 
 impl NeuralAgent {
-    /// Load the model in `dir` as the agent called `name`; the model runs every
+    /// Load the model in `dir` as an agent of `kind`; the model runs every
     /// `run_every` ticks.
-    pub fn load(name: &str, dir: &Path, run_every: u64) -> Result<NeuralAgent, LoadError> {
+    pub fn load(kind: AgentKind, dir: &Path, run_every: u64) -> Result<NeuralAgent, LoadError> {
         let device = Device::Cpu;
         let (model, _vars) =
             crate::model::load(dir, &device).map_err(|source| LoadError::Model {
@@ -159,7 +160,7 @@ impl NeuralAgent {
             }
         };
         Ok(NeuralAgent {
-            name: name.to_string(),
+            name: kind.name().to_string(),
             model,
             rig,
             controller: WaypointController::default(),
@@ -211,7 +212,7 @@ impl NeuralAgent {
             &self.device,
         )
         .map_err(t)?;
-        let speed = Tensor::from_vec(vec![input.speed as f32], 1, &self.device).map_err(t)?;
+        let speed = Tensor::from_vec(vec![input.speed.0 as f32], 1, &self.device).map_err(t)?;
         let command_value = match input.command.value() {
             v if (1..=6).contains(&v) => v as f32,
             _ => 4.0,
@@ -308,10 +309,10 @@ impl Agent for NeuralAgent {
                 waypoints: Vec::new(),
             });
         }
-        let speed = MetersPerSecond(input.speed);
+        let speed = input.speed;
         let creep = self.creep;
         let control = match creep {
-            Some(c) if self.creep_state.step(&c, input.time, input.speed) => {
+            Some(c) if self.creep_state.step(&c, input.time.0, input.speed.0) => {
                 // An image-only model has no LiDAR to check the box with.
                 let blocked = input
                     .observation
@@ -337,13 +338,6 @@ impl Agent for NeuralAgent {
             waypoints: self.waypoints.clone(),
         })
     }
-}
-
-/// The default model directory of a neural agent name (`models/<name>`, with `tat`
-/// meaning `models/tat-ct`).
-pub fn default_model_dir(name: &str) -> PathBuf {
-    let dir = if name == "tat" { "tat-ct" } else { name };
-    crate::provision::project_root().join("models").join(dir)
 }
 
 #[cfg(test)]

@@ -1,7 +1,7 @@
 //! `tat-sumo run`, `tat-sumo eval`, `tat-sumo merge`: driving routes and scoring them.
 
 use super::net::resolve_net;
-use crate::agent::Agent;
+use crate::agent::{AgentKind, AgentSpec};
 use crate::eval::batch::{run_batch, run_batch_observed, BatchConfig, Shard};
 use crate::net::{Net, NetInfo};
 use crate::record::{RecordConfig, Recorder};
@@ -22,8 +22,8 @@ pub struct AgentArgs {
     /// The agent: a trained model — `tat` (the shipped TAT-CT, `models/tat-ct`),
     /// `tat-ct`, `tat-rt`, `tet`, `gru` (the shipped GRU baseline, `models/gru`),
     /// `cilrs` — or `expert` (the privileged rule-based driver).
-    #[arg(long, default_value = "tat")]
-    pub agent: String,
+    #[arg(long, value_enum, default_value_t = AgentKind::Tat)]
+    pub agent: AgentKind,
     /// The model directory of a neural agent (default: `models/<agent>`).
     #[arg(long)]
     pub model: Option<PathBuf>,
@@ -36,7 +36,11 @@ pub struct AgentArgs {
 
 impl AgentArgs {
     fn spec(&self) -> AgentSpec {
-        AgentSpec::new(&self.agent, self.model.as_deref(), self.no_creep)
+        AgentSpec {
+            kind: self.agent,
+            model: self.model.clone(),
+            creep: !self.no_creep,
+        }
     }
 }
 
@@ -132,61 +136,6 @@ pub struct MergeArgs {
     pub dirs: Vec<PathBuf>,
     #[arg(long)]
     pub out: PathBuf,
-}
-
-/// Neural agents a name can ask for.
-const NEURAL_AGENTS: [&str; 6] = ["tat", "tat-ct", "tat-rt", "tet", "gru", "cilrs"];
-/// Ticks between forward passes of a neural agent (Transfuser's agent: every second).
-const MODEL_EVERY_TICKS: u64 = 2;
-
-/// Which agent drives: its name, the model directory of a neural agent (default
-/// `models/<name>`), and whether a neural agent gets the creep controller.
-#[derive(Clone, Debug)]
-pub struct AgentSpec {
-    pub name: String,
-    pub model: Option<PathBuf>,
-    pub creep: bool,
-}
-
-impl AgentSpec {
-    pub fn new(name: &str, model: Option<&Path>, no_creep: bool) -> AgentSpec {
-        AgentSpec {
-            name: name.to_string(),
-            model: model.map(Path::to_path_buf),
-            creep: !no_creep,
-        }
-    }
-
-    /// Make the agent (loading its model).
-    pub fn make(&self) -> anyhow::Result<Box<dyn Agent>> {
-        match self.name.as_str() {
-            "expert" => Ok(Box::new(crate::agent::expert::ExpertAgent::default())),
-            n if NEURAL_AGENTS.contains(&n) => {
-                let dir = self
-                    .model
-                    .clone()
-                    .unwrap_or_else(|| crate::agent::neural::default_model_dir(n));
-                let agent = crate::agent::neural::NeuralAgent::load(n, &dir, MODEL_EVERY_TICKS)
-                    .with_context(|| format!("--agent {n}: no usable model in {} (train one with `tat-sumo train`, or pass --model DIR)", dir.display()))?;
-                Ok(Box::new(if self.creep {
-                    agent.with_creep(crate::agent::neural::Creep::default())
-                } else {
-                    agent
-                }))
-            }
-            other => bail!(
-                "--agent {other}: unknown agent (expected expert or one of: {})",
-                NEURAL_AGENTS.join(", ")
-            ),
-        }
-    }
-
-    /// A factory for the batch runner: makes one agent first, so that a bad name or
-    /// model is an error here rather than in a worker.
-    pub fn factory(self) -> anyhow::Result<impl Fn() -> Box<dyn Agent> + Sync> {
-        self.make()?;
-        Ok(move || self.make().expect("made once before"))
-    }
 }
 
 /// Background vehicles per kilometre of drivable lane: the leaderboard's 120
@@ -309,7 +258,7 @@ pub fn run(args: RunArgs) -> anyhow::Result<ExitCode> {
     let out = args.out.clone().unwrap_or_else(|| {
         PathBuf::from("out").join(format!("run-{}-{route_id}", super::net::town_of(&net_path)))
     });
-    let make = args.agent.spec().factory()?;
+    let make = crate::agent::factory(args.agent.spec())?;
     let mut cfg = batch_config(&args.drive, routes, net_path, &net, out.clone(), args.gui);
     cfg.only = vec![route_id];
     cfg.episode.progress_every_s = Some(10.0);
@@ -374,7 +323,7 @@ pub fn run(args: RunArgs) -> anyhow::Result<ExitCode> {
 pub fn eval(args: EvalArgs) -> anyhow::Result<ExitCode> {
     let (net_path, net, _) = super::routes::load(&args.routes, args.net.as_deref(), false)?;
     let routes = read_routes(&args.routes, &net, args.drive.carla_coords)?;
-    let make = args.agent.spec().factory()?;
+    let make = crate::agent::factory(args.agent.spec())?;
     let mut cfg = batch_config(&args.drive, routes, net_path, &net, args.out.clone(), false);
     cfg.jobs = args.jobs.max(1);
     cfg.resume = args.resume;
@@ -430,8 +379,8 @@ pub struct RegressArgs {
     #[arg(required = true)]
     pub paths: Vec<PathBuf>,
     /// The agent every scenario runs with.
-    #[arg(long, default_value = "expert")]
-    pub agent: String,
+    #[arg(long, value_enum, default_value_t = AgentKind::Expert)]
+    pub agent: AgentKind,
     /// The model directory of a neural agent (default: `models/<agent>`).
     #[arg(long)]
     pub model: Option<PathBuf>,
@@ -460,7 +409,11 @@ pub fn regress(args: RegressArgs) -> anyhow::Result<ExitCode> {
         .iter()
         .map(|f| Scenario::read(f))
         .collect::<Result<Vec<_>, _>>()?;
-    let make = AgentSpec::new(&args.agent, args.model.as_deref(), args.no_creep).factory()?;
+    let make = crate::agent::factory(AgentSpec {
+        kind: args.agent,
+        model: args.model.clone(),
+        creep: !args.no_creep,
+    })?;
     let work = tempfile::tempdir().context("creating a temporary directory")?;
     let root = crate::provision::project_root();
     let queue =

@@ -434,9 +434,9 @@ impl Collisions {
                     py_location(location)
                 ),
                 location,
-                world.time,
+                world.time.0,
             ));
-            self.collision_time = Some(world.time);
+            self.collision_time = Some(world.time.0);
             self.registered.push(loc);
             // Number 0: static objects, never latched by id.
             if id != "0" {
@@ -448,7 +448,7 @@ impl Collisions {
         self.registered
             .retain(|r| (loc - r).norm() <= MAX_AREA_OF_COLLISION);
         if let (Some(_), Some(t)) = (&self.last_id, self.collision_time) {
-            if world.time - t > MAX_ID_TIME {
+            if world.time.0 - t > MAX_ID_TIME {
                 self.last_id = None;
             }
         }
@@ -555,7 +555,7 @@ impl RedLights {
                     py_location(location)
                 ),
                 location,
-                world.time,
+                world.time.0,
             ));
         }
         None
@@ -692,7 +692,7 @@ impl StopSigns {
                 py_location(location)
             ),
             location,
-            world.time,
+            world.time.0,
         ))
     }
 }
@@ -859,7 +859,7 @@ impl InRoute {
             InfractionKind::RouteDeviation,
             format!("Agent deviated from the route at {}", py_location(location)),
             location,
-            world.time,
+            world.time.0,
         ))
     }
 }
@@ -879,18 +879,18 @@ impl Blocked {
         }
         match self.time_last_valid_state {
             Some(t) if world.ego.speed.abs() < SPEED_THRESHOLD => {
-                if world.time - t > BELOW_THRESHOLD_MAX_TIME {
+                if world.time.0 - t > BELOW_THRESHOLD_MAX_TIME {
                     self.failed = true;
                     let location = ego_location(world);
                     return Some(infraction(
                         InfractionKind::VehicleBlocked,
                         format!("Agent got blocked at {}", py_location(location)),
                         location,
-                        world.time,
+                        world.time.0,
                     ));
                 }
             }
-            _ => self.time_last_valid_state = Some(world.time),
+            _ => self.time_last_valid_state = Some(world.time.0),
         }
         None
     }
@@ -994,8 +994,8 @@ impl<'a> RouteCriteria<'a> {
                 terminate: Some(status.clone()),
             };
         }
-        let start = *self.start_time.get_or_insert(world.time);
-        self.last_time = world.time;
+        let start = *self.start_time.get_or_insert(world.time.0);
+        self.last_time = world.time.0;
         self.last_location = ego_location(world);
         let (net, route) = (self.net, self.route);
 
@@ -1010,13 +1010,13 @@ impl<'a> RouteCriteria<'a> {
         let blocked = self.blocked.tick(world);
         let blocked_now = blocked.is_some();
         new.extend(blocked);
-        let timed_out = world.time - start > self.timeout.0;
+        let timed_out = world.time.0 - start > self.timeout.0;
         if timed_out {
             new.push(infraction(
                 InfractionKind::RouteTimeout,
                 "Route timeout.".into(),
                 ego_location(world),
-                world.time,
+                world.time.0,
             ));
         }
 

@@ -55,7 +55,7 @@ fn route(net: &Net) -> PlannedRoute {
 
 fn world(time: f64, pose: Pose2, speed: f64, lights: &str) -> World {
     World {
-        time,
+        time: Seconds(time),
         ego: Ego {
             pose,
             speed,

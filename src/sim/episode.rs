@@ -13,7 +13,7 @@ use crate::scenario::{demand_xml, DemandConfig, DemandEdges, PlannedRoute, Route
 use crate::score::{FinishInfo, Infraction, RouteCriteria, RouteRecord, RouteStatus};
 use crate::sensors::Sensing;
 use crate::traci::{Client, Sumo, SumoConfig, TraciError};
-use crate::units::{Meters, Seconds};
+use crate::units::{Meters, MetersPerSecond, Seconds};
 use crate::world::{Ego, World};
 use std::path::PathBuf;
 use std::sync::Arc;
@@ -444,7 +444,7 @@ impl<'a> Episode<'a> {
             height: cfg.ego.height,
         };
         let time = live.time;
-        let world = world_from_subscriptions(time, EGO_ID, ego, live.c.subscriptions());
+        let world = world_from_subscriptions(Seconds(time), EGO_ID, ego, live.c.subscriptions());
         self.driven.push(state.pose.position());
         let outcome = self.criteria.tick(&world);
         if let Some(every) = cfg.progress_every_s {
@@ -475,8 +475,8 @@ impl<'a> Episode<'a> {
             _ => None,
         };
         let input = AgentInput {
-            time,
-            speed: state.speed,
+            time: Seconds(time),
+            speed: MetersPerSecond(state.speed),
             target,
             command,
             world: &world,
@@ -573,7 +573,7 @@ fn log_infraction(world: &World, inf: &Infraction) {
             )
         })
         .collect();
-    tracing::debug!(time = world.time, ego_speed = world.ego.speed, kind = inf.kind.key(), message = %inf.message, near = ?near, "infraction");
+    tracing::debug!(time = world.time.0, ego_speed = world.ego.speed, kind = inf.kind.key(), message = %inf.message, near = ?near, "infraction");
 }
 
 /// Index of the dense-route point nearest to `p`, searched a little ahead of the last

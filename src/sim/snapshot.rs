@@ -3,7 +3,7 @@
 use crate::geom::{Point2, Pose2};
 use crate::traci::constants::*;
 use crate::traci::subscription::{Domain, SubscriptionResults, Vars};
-use crate::units::{Meters, NavHeadingDeg};
+use crate::units::{Meters, NavHeadingDeg, Seconds};
 use crate::world::{Actor, ActorKind, Ego, World};
 use std::collections::BTreeMap;
 
@@ -67,7 +67,7 @@ fn actor(id: &str, v: &Vars, kind: ActorKind) -> Option<Actor> {
 /// ego's two context subscriptions (vehicles, persons; the ego itself left out), the
 /// states of the subscribed traffic lights.
 pub fn world_from_subscriptions(
-    time: f64,
+    time: Seconds,
     ego_id: &str,
     ego: Ego,
     subs: &SubscriptionResults,

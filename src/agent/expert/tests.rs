@@ -7,7 +7,7 @@ use crate::control::{EgoState, KinematicBicycle};
 use crate::geom::PolyLine;
 use crate::scenario::route_planner::{sparse_plan, PlanPoint, RoadOption};
 use crate::scenario::{plan_route, Coords, PlanOptions, RouteFile};
-use crate::units::Seconds;
+use crate::units::{MetersPerSecond, Seconds};
 use crate::world::{box_corners, Actor, Ego};
 use std::collections::BTreeMap;
 use std::path::Path;
@@ -128,7 +128,7 @@ fn drive_from(
     while t < max_time {
         let (actors, lights) = scene(t, &ego);
         let world = World {
-            time: t,
+            time: Seconds(t),
             ego: Ego {
                 pose: ego.pose,
                 speed: ego.speed,
@@ -140,8 +140,8 @@ fn drive_from(
             lights,
         };
         let input = AgentInput {
-            time: t,
-            speed: ego.speed,
+            time: Seconds(t),
+            speed: MetersPerSecond(ego.speed),
             target: Point2::origin(),
             command: RoadOption::LaneFollow,
             world: &world,
@@ -709,7 +709,7 @@ fn rejoins_the_route_from_an_offset_start_and_never_goes_back() {
     agent.reset(&ctx);
     let mut step = |pose: Pose2| {
         let world = World {
-            time: 0.0,
+            time: Seconds(0.0),
             ego: Ego {
                 pose,
                 speed: 5.0,
@@ -721,8 +721,8 @@ fn rejoins_the_route_from_an_offset_start_and_never_goes_back() {
             lights: BTreeMap::new(),
         };
         let input = AgentInput {
-            time: 0.0,
-            speed: 5.0,
+            time: Seconds(0.0),
+            speed: MetersPerSecond(5.0),
             target: Point2::origin(),
             command: RoadOption::LaneFollow,
             world: &world,
@@ -804,7 +804,7 @@ fn errors_without_a_route_and_on_bad_input() {
     assert_eq!(agent.name(), "expert");
     assert!(agent.sensors().privileged);
     let world = World {
-        time: 0.0,
+        time: Seconds(0.0),
         ego: Ego {
             pose: route_start(&route),
             speed: 0.0,
@@ -816,8 +816,8 @@ fn errors_without_a_route_and_on_bad_input() {
         lights: BTreeMap::new(),
     };
     let input = |speed: f64| AgentInput {
-        time: 0.0,
-        speed,
+        time: Seconds(0.0),
+        speed: MetersPerSecond(speed),
         target: Point2::origin(),
         command: RoadOption::LaneFollow,
         world: &world,
