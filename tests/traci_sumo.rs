@@ -559,3 +559,75 @@ async fn a_failing_start_reports_sumo_output() {
     );
     assert!(Path::new(&cfg.routes[0]).exists());
 }
+
+/// Children of `parent` whose command is `name` (from /proc).
+fn children_named(parent: u32, name: &str) -> Vec<u32> {
+    let Ok(entries) = std::fs::read_dir("/proc") else {
+        return Vec::new();
+    };
+    entries
+        .flatten()
+        .filter_map(|e| e.file_name().to_str()?.parse::<u32>().ok())
+        .filter(|pid| {
+            let Ok(stat) = std::fs::read_to_string(format!("/proc/{pid}/stat")) else {
+                return false;
+            };
+            // pid (comm) state ppid ...
+            let Some((head, rest)) = stat.rsplit_once(')') else {
+                return false;
+            };
+            let comm = head.split_once('(').map(|(_, c)| c).unwrap_or("");
+            let ppid = rest.split_whitespace().nth(1).and_then(|p| p.parse().ok());
+            comm == name && ppid == Some(parent)
+        })
+        .collect()
+}
+
+/// tat-sumo killed while it drives (SIGKILL leaves it no say; SIGTERM is the usual
+/// `kill`, and what a batch scheduler sends): its SUMO must not stay behind.
+#[test]
+fn sumo_dies_with_a_killed_tat_sumo() {
+    for signal in [libc::SIGKILL, libc::SIGTERM] {
+        let dir = tempfile::tempdir().unwrap();
+        let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_tat-sumo"))
+            .args([
+                "run",
+                "--net",
+                "town05",
+                "--agent",
+                "expert",
+                "--no-traffic",
+            ])
+            .arg("--out")
+            .arg(dir.path().join("out"))
+            .stdout(std::process::Stdio::null())
+            .stderr(std::process::Stdio::null())
+            .spawn()
+            .unwrap();
+        let parent = child.id();
+        let mut sumo = Vec::new();
+        for _ in 0..600 {
+            sumo = children_named(parent, "sumo");
+            if !sumo.is_empty() {
+                break;
+            }
+            std::thread::sleep(std::time::Duration::from_millis(50));
+        }
+        assert_eq!(sumo.len(), 1, "no sumo under tat-sumo {parent}");
+        // SAFETY: a signal to our own child.
+        unsafe {
+            libc::kill(parent as i32, signal);
+        }
+        let _ = child.wait();
+        let pid = sumo[0];
+        let mut gone = false;
+        for _ in 0..100 {
+            if matches!(process_state(pid), None | Some('Z')) {
+                gone = true;
+                break;
+            }
+            std::thread::sleep(std::time::Duration::from_millis(50));
+        }
+        assert!(gone, "signal {signal}: sumo {pid} outlived tat-sumo");
+    }
+}

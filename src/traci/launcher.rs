@@ -5,6 +5,14 @@
 //! when SUMO fails to start. The child is spawned with `kill_on_drop`, so dropping
 //! [`Sumo`] stops it; it also stays in our process group, so a terminal's Ctrl-C
 //! reaches it. A program that handles Ctrl-C itself should call [`Sumo::kill`].
+//!
+//! Whatever ends this process — SIGTERM, SIGKILL, a panic — SUMO must not outlive
+//! it: a SUMO whose client is gone waits for a connection forever, listening on
+//! every interface (SUMO 1.28 has no option to bind its TraCI port to the loopback
+//! only). On Linux the child asks the kernel for SIGKILL when its parent thread
+//! dies (`PR_SET_PDEATHSIG`). That signal follows the *thread* that spawned SUMO,
+//! so SUMO must be started from a thread that lives as long as the episode: the
+//! runners here start it from the thread that drives the episode.
 
 use super::client::{Client, ClientOptions};
 use super::error::TraciError;
@@ -148,7 +156,9 @@ impl Sumo {
         };
         let port = free_port()?;
         let binary = if cfg.gui { "sumo-gui" } else { "sumo" };
-        let mut cmd = Command::from(install.command(binary));
+        let mut std_cmd = install.command(binary);
+        die_with_parent(&mut std_cmd);
+        let mut cmd = Command::from(std_cmd);
         cmd.args(cfg.args(port))
             .stdin(Stdio::null())
             .stdout(Stdio::piped())
@@ -253,6 +263,30 @@ impl Sumo {
         self.child.wait().await
     }
 }
+
+/// Have the child killed when the thread that spawns it (and so this process) dies.
+#[cfg(target_os = "linux")]
+fn die_with_parent(cmd: &mut std::process::Command) {
+    use std::os::unix::process::CommandExt;
+    let parent = std::process::id();
+    // SAFETY: runs in the child between fork and exec, where only async-signal-safe
+    // calls are allowed: prctl, getppid and _exit are; nothing allocates.
+    unsafe {
+        cmd.pre_exec(move || {
+            if libc::prctl(libc::PR_SET_PDEATHSIG, libc::SIGKILL as libc::c_ulong) != 0 {
+                return Err(std::io::Error::last_os_error());
+            }
+            // The parent may have died between fork and prctl: then nobody waits.
+            if libc::getppid() as u32 != parent {
+                libc::_exit(1);
+            }
+            Ok(())
+        });
+    }
+}
+
+#[cfg(not(target_os = "linux"))]
+fn die_with_parent(_cmd: &mut std::process::Command) {}
 
 /// A port free on loopback right now (bind to port 0, read it, release it).
 fn free_port() -> Result<u16, TraciError> {
