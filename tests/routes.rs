@@ -407,3 +407,32 @@ fn bench_traci_json_shape() {
         assert_eq!(r.as_object().unwrap().len(), 3);
     }
 }
+
+/// A net whose lane says it is 1e12 m long (shape and all) is refused by the
+/// planner with an error instead of a dense route the machine cannot hold; before,
+/// `routes check` and `run` allocated until the kernel killed them.
+#[test]
+fn an_absurdly_long_lane_is_an_error_not_an_allocation() {
+    let dir = tempfile::tempdir().unwrap();
+    let tiny = std::fs::read_to_string(root().join("tests/fixtures/net/tiny.net.xml")).unwrap();
+    let huge = tiny.replace(
+        "<lane id=\"WJ_1\" index=\"1\" disallow=\"pedestrian\" speed=\"13.89\" length=\"92.00\"",
+        "<lane id=\"WJ_1\" index=\"1\" disallow=\"pedestrian\" speed=\"13.89\" length=\"1e12\"",
+    );
+    assert_ne!(huge, tiny);
+    let net = Net::from_str(&huge, "huge.net.xml").unwrap();
+    let routes = dir.path().join("r.xml");
+    std::fs::write(
+        &routes,
+        "<routes>\n<route id=\"0\" town=\"tiny\">\n<waypoint x=\"5.0\" y=\"-1.6\" z=\"0.0\"/>\n<waypoint x=\"80.0\" y=\"-1.6\" z=\"0.0\"/>\n</route>\n</routes>\n",
+    )
+    .unwrap();
+    let file = RouteFile::read(&routes, Coords::Net).unwrap();
+    let err = plan_route(&net, &file.routes[0], &PlanOptions::default())
+        .unwrap_err()
+        .to_string();
+    assert!(
+        err.contains("route 0:") && err.contains("are refused"),
+        "{err}"
+    );
+}

@@ -13,6 +13,12 @@ type Result<T> = std::result::Result<T, Box<ParseError>>;
 
 /// How a shape attribute must look, for error messages.
 const SHAPE_EXPECTED: &str = "\"x,y[,z] x,y[,z] ...\"";
+/// How a lane's shape must look.
+const LANE_SHAPE_EXPECTED: &str = "at least two points \"x,y[,z] x,y[,z] ...\"";
+/// The largest coordinate a net may hold, metres: SUMO's nets are in a local
+/// projection (UTM northings stay under 1e7); anything beyond is not a road network,
+/// and would make whatever covers the net's extent (routes, scenes, maps) huge.
+pub const MAX_COORDINATE_M: f64 = 1e8;
 
 struct Ctx<'a, 'input> {
     doc: &'a Document<'input>,
@@ -68,6 +74,21 @@ impl<'a, 'input> Ctx<'a, 'input> {
         self.f64_of(node, attr, v)
     }
 
+    /// A required number that must hold `ok` (described by `expected`).
+    fn req_f64_where(
+        &self,
+        node: Node,
+        attr: &str,
+        expected: &str,
+        ok: impl Fn(f64) -> bool,
+    ) -> Result<f64> {
+        let v = self.req(node, attr)?;
+        self.f64_of(node, attr, v)
+            .ok()
+            .filter(|x| ok(*x))
+            .ok_or_else(|| self.invalid(node, attr, expected, v))
+    }
+
     fn opt_f64(&self, node: Node, attr: &str) -> Result<Option<f64>> {
         node.attribute(attr)
             .map(|v| self.f64_of(node, attr, v))
@@ -104,7 +125,7 @@ impl<'a, 'input> Ctx<'a, 'input> {
             let mut coord = || {
                 it.next()
                     .and_then(|c| c.parse::<f64>().ok())
-                    .filter(|c| c.is_finite())
+                    .filter(|c| c.abs() <= MAX_COORDINATE_M)
             };
             let (x, y) = match (coord(), coord()) {
                 (Some(x), Some(y)) => (x, y),
@@ -287,17 +308,35 @@ pub(super) fn parse(text: &str, path: &Path) -> Result<Net> {
                         ));
                     }
                     let shape_text = cx.req(ln, "shape")?;
-                    let shape = PolyLine::new(cx.points(ln, "shape", shape_text)?)
-                        .ok_or_else(|| cx.invalid(ln, "shape", SHAPE_EXPECTED, shape_text))?;
+                    let points = cx.points(ln, "shape", shape_text)?;
+                    let shape = Some(points)
+                        .filter(|p| p.len() >= 2)
+                        .and_then(PolyLine::new)
+                        .ok_or_else(|| cx.invalid(ln, "shape", LANE_SHAPE_EXPECTED, shape_text))?;
                     lanes.push(Lane {
                         id: lid.to_string(),
                         edge: eid,
                         // The position among the edge's lanes, as sumolib and the
                         // connections' fromLane/toLane count.
                         index: edge_lanes.len() as u32,
-                        speed: MetersPerSecond(cx.req_f64(ln, "speed")?),
-                        length: Meters(cx.req_f64(ln, "length")?),
-                        width: Meters(cx.opt_f64(ln, "width")?.unwrap_or(DEFAULT_LANE_WIDTH)),
+                        speed: MetersPerSecond(cx.req_f64_where(
+                            ln,
+                            "speed",
+                            "a positive number (m/s)",
+                            |v| v > 0.0,
+                        )?),
+                        length: Meters(cx.req_f64_where(
+                            ln,
+                            "length",
+                            "a non-negative number (m)",
+                            |v| v >= 0.0,
+                        )?),
+                        width: Meters(match ln.attribute("width") {
+                            None => DEFAULT_LANE_WIDTH,
+                            Some(_) => {
+                                cx.req_f64_where(ln, "width", "a positive number (m)", |v| v > 0.0)?
+                            }
+                        }),
                         shape,
                         permissions: cx.permissions(ln)?,
                         outgoing: Vec::new(),

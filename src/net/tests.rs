@@ -233,7 +233,7 @@ fn other_malformed_inputs_are_errors_with_positions() {
 
     let msg = broken("length=\"192.00\"", "length=\"19x\"");
     assert!(
-        msg.contains("attribute \"length\": expected a finite number, found \"19x\""),
+        msg.contains("attribute \"length\": expected a non-negative number (m), found \"19x\""),
         "{msg}"
     );
 
@@ -268,6 +268,45 @@ fn other_malformed_inputs_are_errors_with_positions() {
     let msg = Net::from_str(cut, "tiny.net.xml").unwrap_err().to_string();
     assert!(
         msg.starts_with("tiny.net.xml:") && msg.contains("XML:"),
+        "{msg}"
+    );
+}
+
+#[test]
+fn lanes_with_impossible_numbers_are_refused_at_parse_time() {
+    let line = line_of(TINY, "<lane id=\"WJ_0\"");
+    let at = format!("tiny.net.xml:{line}:");
+    for (from, to, want) in [
+        (
+            "length=\"92.00\"",
+            "length=\"-92.00\"",
+            "attribute \"length\": expected a non-negative number (m), found \"-92.00\"",
+        ),
+        (
+            "speed=\"13.89\" length=\"92.00\"",
+            "speed=\"-13.89\" length=\"92.00\"",
+            "attribute \"speed\": expected a positive number (m/s), found \"-13.89\"",
+        ),
+        (
+            "shape=\"0.00,-4.80 92.00,-4.80\"",
+            "shape=\"0.00,-4.80\"",
+            "attribute \"shape\": expected at least two points",
+        ),
+        (
+            "shape=\"0.00,-4.80 92.00,-4.80\"",
+            "shape=\"0.00,-4.80 92.00,1e12\"",
+            "attribute \"shape\": expected",
+        ),
+    ] {
+        let msg = broken(from, to);
+        assert!(msg.starts_with(&at) && msg.contains(want), "{to}: {msg}");
+    }
+    let msg = broken(
+        "<lane id=\"WJ_0\" index=\"0\"",
+        "<lane id=\"WJ_0\" index=\"0\" width=\"-3\"",
+    );
+    assert!(
+        msg.contains("attribute \"width\": expected a positive number (m), found \"-3\""),
         "{msg}"
     );
 }

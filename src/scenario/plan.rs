@@ -100,6 +100,14 @@ pub enum PlanError {
         vclass: String,
     },
     #[error(
+        "route {route}: the planned route is {length:.0} m long; routes of more than {max:.0} m are refused (a net whose lanes are that long is not a road network)"
+    )]
+    TooLong {
+        route: String,
+        length: f64,
+        max: f64,
+    },
+    #[error(
         "route {route}: no drivable path from keypoint {from} at ({fx:.2}, {fy:.2}) to keypoint {to} at ({tx:.2}, {ty:.2})"
     )]
     NoPath {
@@ -237,7 +245,19 @@ pub fn plan_route(
             steps.push(st);
         }
     }
-    let dense = densify(net, &steps, opts.spacing_m);
+    // What the dense route will hold, before it is allocated: a lane whose length is
+    // absurd (a hand-edited or generated net) must be an error, not an allocation
+    // that runs the machine out of memory.
+    let spacing = opts.spacing_m.max(MIN_SPACING_M);
+    let driven: f64 = steps.iter().map(|st| (st.to - st.from).max(0.0)).sum();
+    if !(driven / spacing <= MAX_DENSE_POINTS as f64) {
+        return Err(PlanError::TooLong {
+            route: spec.id.clone(),
+            length: driven,
+            max: MAX_DENSE_POINTS as f64 * spacing,
+        });
+    }
+    let dense = densify(net, &steps, spacing);
     let length = Meters(dense.last().map(|d| d.s).unwrap_or(0.0));
     Ok(PlannedRoute {
         id: spec.id.clone(),
@@ -247,6 +267,12 @@ pub fn plan_route(
         length,
     })
 }
+
+/// The most points a dense route may hold (2 000 km at 1 m: far beyond any route a
+/// leaderboard runs; it bounds what a broken net can make the planner allocate).
+pub const MAX_DENSE_POINTS: usize = 2_000_000;
+/// The closest the dense route's points may be, metres.
+const MIN_SPACING_M: f64 = 0.01;
 
 /// Sample the lane-level route every `spacing` metres. A lane change (the net's
 /// router places it where the lane is entered) is spread over the middle 60 % of the
