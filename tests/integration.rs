@@ -12,4 +12,5 @@ mod towns;
 mod traci_mock;
 mod traci_sumo;
 mod train;
+mod trust;
 mod util;

@@ -207,7 +207,11 @@ pub fn run_batch_observed(
             "resuming"
         );
     }
-    write_outputs(&results, &cfg.out_dir)?;
+    // Written after every route driven; before any, only when none is left to drive
+    // (a batch that fails to start records nothing).
+    if todo.is_empty() {
+        write_outputs(&results, &cfg.out_dir)?;
+    }
     let queue = Arc::new(Mutex::new(todo));
     let (tx, rx) = mpsc::channel::<Result<(usize, EpisodeOutcome), BatchError>>();
     let jobs = cfg.jobs.max(1);

@@ -123,6 +123,18 @@ pub enum EpisodeError {
     Demand(#[from] crate::scenario::DemandError),
     #[error(transparent)]
     Events(#[from] crate::scenario::events::PlaceError),
+    /// SUMO did not start, refused the net or the episode's inputs, or died before
+    /// the first tick: a failure of the environment, not of the agent, so no record.
+    #[error("SUMO could not start the episode{}", output_suffix(.output))]
+    Sumo { source: TraciError, output: String },
+}
+
+fn output_suffix(output: &str) -> String {
+    if output.trim().is_empty() {
+        String::new()
+    } else {
+        format!("; its last output:\n{output}")
+    }
 }
 
 /// The seed of route `index`'s demand and sensors in a run seeded `seed`.
@@ -132,8 +144,9 @@ pub fn route_seed(seed: u64, index: usize) -> u64 {
 
 /// Drive `plan` (route `spec`, record `index`) with `agent`, with the scripted `events`.
 ///
-/// A SUMO that fails to start or dies mid-route gives a record with status
-/// "Failed - Simulation crashed" and the route completion reached so far.
+/// A SUMO that dies mid-route gives a record with status "Failed - Simulation
+/// crashed" and the route completion reached so far; one that cannot start the
+/// episode (no SUMO, a net it refuses) is an [`EpisodeError::Sumo`] and no record.
 pub async fn run_episode(
     net: &Net,
     spec: &RouteSpec,
@@ -161,7 +174,7 @@ pub async fn run_episode_observed(
     let wall = Instant::now();
     let mut episode = Episode::new(net, plan, cfg, index, events)?;
     let sumo_cfg = episode.sumo_config()?;
-    let failure = episode.drive(&sumo_cfg, agent, observer).await;
+    let failure = episode.drive(&sumo_cfg, agent, observer).await?;
     let outcome = episode.finish(spec, Seconds(wall.elapsed().as_secs_f64()), failure);
     observer.on_finish(&outcome.record);
     Ok(outcome)
@@ -338,23 +351,26 @@ impl<'a> Episode<'a> {
     }
 
     /// Start SUMO, insert the ego at the route's start, subscribe, clear its spawn
-    /// point, then tick until the route ends. Returns the failure that ended it, if
-    /// any.
+    /// point, then tick until the route ends. Returns the failure that ended the
+    /// route, if any (SUMO dying mid-route is one: the route's record says so); an
+    /// error when SUMO could not get the ego to its first tick (nothing was driven).
     pub async fn drive(
         &mut self,
         sumo_cfg: &SumoConfig,
         agent: &mut dyn Agent,
         observer: &mut dyn TickObserver,
-    ) -> Option<RouteStatus> {
+    ) -> Result<Option<RouteStatus>, EpisodeError> {
         let sensing = self.sensing(agent, observer);
-        let (mut sumo, c) = match Sumo::start(sumo_cfg).await {
-            Ok(v) => v,
-            Err(e) => return crashed(e, None),
-        };
+        let (sumo, c) = Sumo::start(sumo_cfg)
+            .await
+            .map_err(|source| EpisodeError::Sumo {
+                source,
+                output: String::new(),
+            })?;
         let sparse = sparse_plan(self.plan, self.net);
         // A planned route has at least one dense point, so its sparse plan is never empty.
         let Some(planner) = RoutePlanner::transfuser(sparse.clone()) else {
-            return Some(RouteStatus::Failed);
+            return Ok(Some(RouteStatus::Failed));
         };
         let first = self.plan.dense[0];
         let mut live = Live {
@@ -364,9 +380,11 @@ impl<'a> Episode<'a> {
             time: 2.0 * STEP_LENGTH_S,
             progress: 0,
         };
-        if let Err(e) = self.enter(&mut live).await {
-            sumo = live.sumo;
-            return crashed(e, Some(&mut sumo));
+        if let Err(source) = self.enter(&mut live).await {
+            return Err(EpisodeError::Sumo {
+                source,
+                output: live.sumo.output_tail(),
+            });
         }
         let route = RouteContext {
             net: self.net,
@@ -385,12 +403,12 @@ impl<'a> Episode<'a> {
         for tick in 0..max_ticks {
             match self.tick(&mut live, &mut driver, tick).await {
                 Ok(Tick::Next) => {}
-                Ok(Tick::Done) => return None,
-                Err(e) => return crashed(e, Some(&mut live.sumo)),
+                Ok(Tick::Done) => return Ok(None),
+                Err(e) => return Ok(crashed(e, &live.sumo)),
             }
         }
         let _ = live.c.close().await;
-        None
+        Ok(None)
     }
 
     /// Insert the ego, subscribe to the lights, place it and step, subscribe to its
@@ -545,10 +563,9 @@ impl<'a> Episode<'a> {
     }
 }
 
-/// SUMO failed: log its output's tail; the route's record says it crashed.
-fn crashed(e: TraciError, sumo: Option<&mut Sumo>) -> Option<RouteStatus> {
-    let tail = sumo.map(|s| s.output_tail()).unwrap_or_default();
-    tracing::warn!(error = %e, sumo_output = %tail, "SUMO failed");
+/// SUMO failed mid-route: log its output's tail; the route's record says it crashed.
+fn crashed(e: TraciError, sumo: &Sumo) -> Option<RouteStatus> {
+    tracing::warn!(error = %e, sumo_output = %sumo.output_tail(), "SUMO failed mid-route");
     Some(RouteStatus::SimulationCrashed)
 }
 
