@@ -88,3 +88,97 @@ fn a_net_sumo_refuses_is_an_error_not_a_score() {
     );
     assert!(!out.join("results.json").exists());
 }
+
+fn eval_route(out: &Path, route: &str, agent: &str, extra: &[&str]) -> Output {
+    let routes = root().join("routes/town05_short.xml");
+    let mut args = vec![
+        "eval",
+        "--routes",
+        routes.to_str().unwrap(),
+        "--agent",
+        agent,
+        "--no-traffic",
+        "--events-per-km",
+        "0",
+        "--route",
+        route,
+        "--out",
+        out.to_str().unwrap(),
+    ];
+    args.extend_from_slice(extra);
+    tat_sumo(&args, &root())
+}
+
+fn records(dir: &Path) -> usize {
+    tat_sumo::score::Results::read(&dir.join("results.json"))
+        .unwrap()
+        .records
+        .len()
+}
+
+/// A results folder knows what made it: `eval` into a folder with results needs
+/// `--resume` (same inputs only) or `--force`; `merge` refuses parts of different
+/// runs and overlapping parts. Before: `--resume` mixed records of another agent or
+/// seed in, `eval` replaced results without a word, and `merge` let one part's
+/// record overwrite another's.
+#[test]
+fn results_of_different_runs_are_never_mixed_or_overwritten() {
+    let dir = tempfile::tempdir().unwrap();
+    let (a, b, c, m) = (
+        dir.path().join("a"),
+        dir.path().join("b"),
+        dir.path().join("c"),
+        dir.path().join("m"),
+    );
+    let ok = |o: Output| {
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    };
+    let refused = |o: Output, want: &str| {
+        let err = String::from_utf8_lossy(&o.stderr).to_string();
+        assert_eq!(o.status.code(), Some(2), "{err}");
+        assert!(err.contains(want), "expected {want:?} in: {err}");
+    };
+    ok(eval_route(&a, "0", "expert", &[]));
+    assert!(a.join("provenance.json").is_file());
+    let before = std::fs::read(a.join("results.json")).unwrap();
+
+    refused(eval_route(&a, "0", "expert", &[]), "pass --resume");
+    refused(
+        eval_route(&a, "0", "expert", &["--resume", "--seed", "5"]),
+        "seed: 0 there, 5 here",
+    );
+    refused(
+        eval_route(&a, "0", "gru", &["--resume"]),
+        "agent: expert there, gru here",
+    );
+    assert_eq!(
+        std::fs::read(a.join("results.json")).unwrap(),
+        before,
+        "untouched"
+    );
+
+    ok(eval_route(&b, "1", "expert", &[]));
+    ok(eval_route(&c, "2", "expert", &["--seed", "3"]));
+    let merge = |parts: &[&Path], extra: &[&str]| {
+        let mut args: Vec<String> = vec!["merge".into()];
+        args.extend(parts.iter().map(|p| p.display().to_string()));
+        args.extend(["--out".to_string(), m.display().to_string()]);
+        args.extend(extra.iter().map(|s| s.to_string()));
+        let args: Vec<&str> = args.iter().map(String::as_str).collect();
+        tat_sumo(&args, &root())
+    };
+    refused(merge(&[&a, &c], &[]), "seed: 3 there, 0 here");
+    refused(merge(&[&a, &a], &[]), "has a record in both");
+    ok(merge(&[&a, &b], &[]));
+    assert_eq!(records(&m), 2);
+    refused(merge(&[&a, &b], &[]), "--force");
+    ok(merge(&[&a, &b], &["--force"]));
+
+    ok(eval_route(&a, "0", "expert", &["--force", "--seed", "5"]));
+    let p = tat_sumo::eval::provenance::Provenance::read(&a)
+        .unwrap()
+        .unwrap();
+    assert_eq!(p.seed, 5);
+    assert_eq!(p.agent, "expert");
+    assert_eq!(records(&a), 1);
+}

@@ -136,6 +136,8 @@ pub fn collect(args: CollectArgs) -> anyhow::Result<ExitCode> {
         );
         cfg.jobs = args.jobs.max(1);
         cfg.resume = args.resume;
+        // A collection without --resume makes the dataset anew.
+        cfg.force = !args.resume;
         cfg.events.pinned = crate::scenario::events::read_scenarios(routes_path)?;
         let make_observer =
             |_: usize, spec: &crate::scenario::RouteSpec| -> Box<dyn TickObserver> {

@@ -2,11 +2,10 @@
 
 use super::net::resolve_net;
 use crate::agent::{AgentKind, AgentSpec};
-use crate::eval::batch::{run_batch, run_batch_observed, BatchConfig, Shard};
+use crate::eval::batch::{merge_runs, run_batch, run_batch_observed, BatchConfig, Shard};
 use crate::net::{Net, NetInfo};
 use crate::record::{RecordConfig, Recorder};
 use crate::scenario::{Coords, RouteFile};
-use crate::score::{merge, summary_markdown, Results};
 use crate::sensors::{SceneConfig, Sensing, SensorRig};
 use crate::sim::TrafficConfig;
 use crate::sim::{NoObserver, TickObserver};
@@ -80,7 +79,8 @@ pub struct RunArgs {
     /// The route file (default: `routes/<net>_short.xml`).
     #[arg(long)]
     pub routes: Option<PathBuf>,
-    /// Output directory (default: `out/run-<net>-<route>`).
+    /// Output directory (default: `out/run-<net>-<route>`); a run replaces the results
+    /// a previous run left there.
     #[arg(long)]
     pub out: Option<PathBuf>,
     /// Watch it in sumo-gui.
@@ -112,9 +112,15 @@ pub struct EvalArgs {
     /// SUMO instances in parallel.
     #[arg(long, default_value_t = 1)]
     pub jobs: usize,
-    /// Continue a stopped run: routes already in OUT/results.json are skipped.
+    /// Continue a stopped run: routes already in OUT/results.json are skipped (refused
+    /// when OUT was made from other inputs: route file, net, agent, model, seed,
+    /// traffic, events, version).
     #[arg(long)]
     pub resume: bool,
+    /// Replace the results already in OUT (without it, OUT with results is an error
+    /// unless --resume).
+    #[arg(long, conflicts_with = "resume")]
+    pub force: bool,
     /// Run only this machine's share `I/N` of the routes (routes at positions i with i % N == I).
     #[arg(long)]
     pub shard: Option<String>,
@@ -131,11 +137,15 @@ pub struct EvalArgs {
 
 #[derive(Debug, Args)]
 pub struct MergeArgs {
-    /// Output directories of shards (each holding a results.json).
+    /// Output directories of shards (each holding a results.json and the
+    /// provenance.json of one run).
     #[arg(required = true)]
     pub dirs: Vec<PathBuf>,
     #[arg(long)]
     pub out: PathBuf,
+    /// Replace the results already in OUT.
+    #[arg(long)]
+    pub force: bool,
 }
 
 /// Background vehicles per kilometre of drivable lane: the leaderboard's 120
@@ -261,6 +271,8 @@ pub fn run(args: RunArgs) -> anyhow::Result<ExitCode> {
     let make = crate::agent::factory(args.agent.spec())?;
     let mut cfg = batch_config(&args.drive, routes, net_path, &net, out.clone(), args.gui);
     cfg.only = vec![route_id];
+    cfg.force = true;
+    cfg.model = args.agent.spec().model_dir();
     cfg.episode.progress_every_s = Some(10.0);
     cfg.events.pinned = crate::scenario::events::read_scenarios(&routes_path)?;
     eprintln!(
@@ -327,6 +339,8 @@ pub fn eval(args: EvalArgs) -> anyhow::Result<ExitCode> {
     let mut cfg = batch_config(&args.drive, routes, net_path, &net, args.out.clone(), false);
     cfg.jobs = args.jobs.max(1);
     cfg.resume = args.resume;
+    cfg.force = args.force;
+    cfg.model = args.agent.spec().model_dir();
     cfg.only = args.only.clone();
     cfg.shard = args
         .shard
@@ -353,21 +367,11 @@ pub fn eval(args: EvalArgs) -> anyhow::Result<ExitCode> {
 }
 
 pub fn merge_dirs(args: MergeArgs) -> anyhow::Result<ExitCode> {
-    let parts = args
-        .dirs
-        .iter()
-        .map(|d| Results::read(&d.join("results.json")))
-        .collect::<Result<Vec<_>, _>>()?;
-    let merged = merge(&parts);
-    std::fs::create_dir_all(&args.out)
-        .with_context(|| format!("creating {}", args.out.display()))?;
-    merged.write(&args.out.join("results.json"))?;
-    std::fs::write(args.out.join("summary.md"), summary_markdown(&merged))
-        .with_context(|| format!("writing {}", args.out.join("summary.md").display()))?;
+    let merged = merge_runs(&args.dirs, &args.out, args.force)?;
     println!(
         "{} records from {} parts: {}",
         merged.records.len(),
-        parts.len(),
+        args.dirs.len(),
         args.out.join("results.json").display()
     );
     Ok(ExitCode::SUCCESS)

@@ -6,6 +6,9 @@
 //! unsharded run give the same indices and merge into the same results.
 
 use crate::agent::Agent;
+use crate::eval::provenance::{
+    file_sha256, model_sha256, Provenance, ProvenanceError, TrafficRecord,
+};
 use crate::net::Net;
 use crate::scenario::events::{place_events, ScenarioMap};
 use crate::scenario::RouteSpec;
@@ -63,6 +66,10 @@ pub struct BatchConfig {
     pub only: Vec<String>,
     /// Scripted events: pinned per route id (from the route file), else generated.
     pub events: EventsConfig,
+    /// The model directory of a neural agent (its digest goes into the provenance).
+    pub model: Option<PathBuf>,
+    /// Replace results already in `out_dir` (else they are an error unless resumed).
+    pub force: bool,
 }
 
 impl BatchConfig {
@@ -79,6 +86,8 @@ impl BatchConfig {
             out_dir,
             only: Vec::new(),
             events: EventsConfig::default(),
+            model: None,
+            force: false,
         }
     }
 }
@@ -117,6 +126,46 @@ pub enum BatchError {
     },
     #[error("no route matches {0:?}")]
     NoRoutes(Vec<String>),
+    #[error(transparent)]
+    Provenance(#[from] ProvenanceError),
+    #[error("route {route} (index {index}) has a record in both {a} and {b}: shards of one run never overlap")]
+    Overlap {
+        index: usize,
+        route: String,
+        a: String,
+        b: String,
+    },
+}
+
+impl BatchConfig {
+    /// What this batch is made from, with the agent's name.
+    pub fn provenance(&self, agent: &str) -> Result<Provenance, ProvenanceError> {
+        let digest_or_none = |p: Option<&Path>| match p {
+            Some(p) => file_sha256(p),
+            None => Ok("none".to_string()),
+        };
+        Ok(Provenance {
+            format: crate::eval::provenance::FORMAT.to_string(),
+            tat_sumo_version: env!("CARGO_PKG_VERSION").to_string(),
+            routes_file: self
+                .routes
+                .path
+                .as_ref()
+                .map(|p| p.display().to_string())
+                .unwrap_or_default(),
+            routes_sha256: digest_or_none(self.routes.path.as_deref())?,
+            net: self.net_path.display().to_string(),
+            net_sha256: file_sha256(&self.net_path)?,
+            agent: agent.to_string(),
+            model_sha256: self.model.as_deref().map(model_sha256).transpose()?,
+            seed: self.episode.seed,
+            traffic: self.episode.traffic.as_ref().map(|t| TrafficRecord {
+                vehicles: t.vehicles,
+                pedestrians: t.pedestrians,
+            }),
+            events_per_km: self.events.per_km,
+        })
+    }
 }
 
 /// The seed of the scripted events placed on the route at `position` of a run with `seed`.
@@ -190,7 +239,17 @@ pub fn run_batch_observed(
         source,
     })?;
     let results_path = cfg.out_dir.join("results.json");
-    let mut results = if cfg.resume {
+    let provenance = cfg.provenance(probe.name())?;
+    let mut results = if results_path.exists() && !cfg.force {
+        let found = Results::read(&results_path)?;
+        if !cfg.resume {
+            return Err(ProvenanceError::Exists {
+                dir: cfg.out_dir.display().to_string(),
+                records: found.records.len(),
+            }
+            .into());
+        }
+        provenance.check_same(&cfg.out_dir, Provenance::read(&cfg.out_dir)?.as_ref())?;
         Results::read_or_new(&results_path, planned.len())?
     } else {
         Results::new(planned.len())
@@ -210,7 +269,7 @@ pub fn run_batch_observed(
     // Written after every route driven; before any, only when none is left to drive
     // (a batch that fails to start records nothing).
     if todo.is_empty() {
-        write_outputs(&results, &cfg.out_dir)?;
+        write_outputs(&results, &provenance, &cfg.out_dir)?;
     }
     let queue = Arc::new(Mutex::new(todo));
     let (tx, rx) = mpsc::channel::<Result<(usize, EpisodeOutcome), BatchError>>();
@@ -279,14 +338,66 @@ pub fn run_batch_observed(
             let (_, _, plan) = &planned[k];
             on_route(&outcome.record, &outcome, plan, &net);
             results.upsert(outcome.record.clone());
-            write_outputs(&results, &cfg.out_dir)?;
+            write_outputs(&results, &provenance, &cfg.out_dir)?;
         }
         Ok(())
     })?;
     Ok(results)
 }
 
-fn write_outputs(results: &Results, dir: &Path) -> Result<(), BatchError> {
+/// Join the results folders of shards of one run into `out` (results.json,
+/// provenance.json, summary.md). Refused: parts made from different inputs, two parts
+/// with a record of the same route, and an `out` that holds results already unless
+/// `force`.
+pub fn merge_runs(dirs: &[PathBuf], out: &Path, force: bool) -> Result<Results, BatchError> {
+    let mut parts = Vec::new();
+    let mut first: Option<(Provenance, &PathBuf)> = None;
+    let mut seen: std::collections::BTreeMap<usize, &PathBuf> = Default::default();
+    for d in dirs {
+        let results = Results::read(&d.join("results.json"))?;
+        let found = Provenance::read(d)?;
+        match &first {
+            None => {
+                let p = found.ok_or_else(|| ProvenanceError::Unknown {
+                    dir: d.display().to_string(),
+                })?;
+                first = Some((p, d));
+            }
+            Some((p, _)) => p.check_same(d, found.as_ref())?,
+        }
+        for r in &results.records {
+            if let Some(other) = seen.insert(r.index, d) {
+                return Err(BatchError::Overlap {
+                    index: r.index,
+                    route: r.route_id.clone(),
+                    a: other.display().to_string(),
+                    b: d.display().to_string(),
+                });
+            }
+        }
+        parts.push(results);
+    }
+    let Some((provenance, _)) = first else {
+        return Err(BatchError::NoRoutes(Vec::new()));
+    };
+    if out.join("results.json").exists() && !force {
+        return Err(ProvenanceError::Exists {
+            dir: out.display().to_string(),
+            records: Results::read(&out.join("results.json"))?.records.len(),
+        }
+        .into());
+    }
+    let merged = crate::score::merge(&parts);
+    std::fs::create_dir_all(out).map_err(|source| BatchError::Io {
+        path: out.display().to_string(),
+        source,
+    })?;
+    write_outputs(&merged, &provenance, out)?;
+    Ok(merged)
+}
+
+fn write_outputs(results: &Results, provenance: &Provenance, dir: &Path) -> Result<(), BatchError> {
+    provenance.write(dir)?;
     results.write(&dir.join("results.json"))?;
     let md = dir.join("summary.md");
     let tmp = dir.join(".summary.md.tmp");
