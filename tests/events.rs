@@ -7,6 +7,7 @@ use tat_sumo::geom::Point2;
 use tat_sumo::net::Net;
 use tat_sumo::scenario::events::*;
 use tat_sumo::scenario::{plan_route, Coords, PlanOptions, PlannedRoute, RouteFile};
+use tat_sumo::sim::events::EventRunner;
 use tat_sumo::traci::vehicle::{AddVehicle, KeepRoute, MoveToXY};
 use tat_sumo::traci::{person, route, trafficlight, vehicle, Sumo, SumoConfig};
 use tat_sumo::units::Radians;

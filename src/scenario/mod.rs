@@ -1,7 +1,9 @@
 //! Scenarios: route files (the CARLA leaderboard's XML), route generation, the route
 //! planner (keypoints snapped to lanes, the dense route, the sparse plan with CARLA
 //! road options and the target points an agent follows), the traffic demand SUMO
-//! simulates around the ego, and scripted events as data. No TraCI: `sim` runs them.
+//! simulates around the ego, and scripted events as data (`events/`: one file per kind
+//! behind one trait, each kind's placement and per-tick commands as plain data). No
+//! TraCI: `sim::events` runs them.
 
 pub mod route_file;
 
@@ -19,7 +21,7 @@ pub mod events;
 
 pub use events::{
     parse_scenarios, place, place_events, read_scenarios, scenarios_xml, EventKind, EventParams,
-    EventRunner, EventState, PlaceError, Placement, ScenarioError, ScenarioMap, ScenarioSpec,
+    PlaceError, Placement, ScenarioError, ScenarioMap, ScenarioSpec, ScriptedEvent,
 };
 
 pub mod route_planner;

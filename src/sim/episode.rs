@@ -1,12 +1,13 @@
 //! One route driven by one agent in a fresh SUMO.
 
+use super::events::EventRunner;
 use super::observer::{sensor_seed, NoObserver, TickObserver, TickView};
 use super::snapshot::{world_from_subscriptions, CONTEXT_VARS_PERSON, CONTEXT_VARS_VEHICLE};
 use crate::agent::{Agent, AgentInput, RouteContext};
 use crate::control::{Control, EgoState, KinematicBicycle};
 use crate::geom::{Point2, Pose2};
 use crate::net::Net;
-use crate::scenario::events::{EventRunner, ScenarioSpec};
+use crate::scenario::events::ScenarioSpec;
 use crate::scenario::route_planner::{sparse_plan, RoutePlanner};
 use crate::scenario::{demand_xml, DemandConfig, DemandEdges, PlannedRoute, RouteSpec};
 use crate::score::{FinishInfo, Infraction, RouteCriteria, RouteRecord, RouteStatus};

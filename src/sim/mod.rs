@@ -1,12 +1,14 @@
 //! One episode: SUMO with background traffic, the ego owned by tat-sumo (agent →
 //! controller → kinematic bicycle → moveToXY), the world snapshot, the leaderboard
-//! criteria, tick by tick at 20 Hz.
+//! criteria, tick by tick at 20 Hz; the scripted-event runner ([`events`]), which turns
+//! the commands of `scenario::events` into TraCI calls.
 //!
 //! Tick order (one TraCI message per tick; SUMO runs the step after the message's
 //! other commands): read the world left by the previous step → criteria → agent →
 //! vehicle model → queue the ego's placement (and scripted events) → step.
 
 mod episode;
+pub mod events;
 mod observer;
 mod snapshot;
 
@@ -14,5 +16,6 @@ pub use episode::{
     route_seed, run_episode, run_episode_observed, EgoSpec, EpisodeConfig, EpisodeError,
     EpisodeOutcome, TrafficConfig,
 };
+pub use events::{Event, EventRunner, EventState};
 pub use observer::{sensor_seed, NoObserver, TickObserver, TickView};
 pub use snapshot::{world_from_subscriptions, CONTEXT_VARS_PERSON, CONTEXT_VARS_VEHICLE};

@@ -1,0 +1,279 @@
+//! `<scenario>` elements: read from a route file or a scenario file
+//! ([`parse_scenarios`], roxmltree) and written back ([`scenarios_xml`]). Numbers are
+//! written rounded to the millimetre (or millisecond), shortest form (`20`, `7.5`).
+
+use super::{EventKind, ScenarioSpec, Side};
+use std::collections::BTreeMap;
+use std::fmt::Write as _;
+use std::path::Path;
+
+/// A scenario file (or a route file's `<scenario>` elements) that cannot be used.
+#[derive(Debug, thiserror::Error)]
+pub enum ScenarioError {
+    #[error("cannot read {path}")]
+    Io {
+        path: String,
+        source: std::io::Error,
+    },
+    #[error("{path}:{line}:{col}: {msg}")]
+    Invalid {
+        path: String,
+        line: u32,
+        col: u32,
+        msg: String,
+    },
+}
+
+/// The events of each route, by route id (routes without events are absent).
+pub type ScenarioMap = BTreeMap<String, Vec<ScenarioSpec>>;
+
+/// Read the `<scenario>` elements of a route file or a scenario file.
+pub fn read_scenarios(path: &Path) -> Result<ScenarioMap, ScenarioError> {
+    let text = std::fs::read_to_string(path).map_err(|source| ScenarioError::Io {
+        path: path.display().to_string(),
+        source,
+    })?;
+    parse_scenarios(&text, &path.display().to_string())
+}
+
+/// Parse the `<scenario>` children of every `<route id=..>` under the root element
+/// (`<routes>` in a route file, `<scenarios>` in a scenario file; the route's other
+/// children are ignored). `origin` names the text in errors, which give the line and
+/// column of the offending element and the unknown kind or attribute.
+///
+/// ```xml
+/// <scenarios>
+///   <route id="0">
+///     <scenario kind="red_light_runner" at_m="55" side="left" speed="12"/>
+///     <scenario kind="oncoming_left_turn" at_m="180" count="3"/>
+///   </route>
+/// </scenarios>
+/// ```
+pub fn parse_scenarios(text: &str, origin: &str) -> Result<ScenarioMap, ScenarioError> {
+    let invalid = |pos: roxmltree::TextPos, msg: String| ScenarioError::Invalid {
+        path: origin.to_string(),
+        line: pos.row,
+        col: pos.col,
+        msg,
+    };
+    let doc = roxmltree::Document::parse(text)
+        .map_err(|e| invalid(e.pos(), format!("not well-formed XML: {e}")))?;
+    let pos = |n: roxmltree::Node| doc.text_pos_at(n.range().start);
+    let root = doc.root_element();
+    if !matches!(root.tag_name().name(), "routes" | "scenarios") {
+        return Err(invalid(
+            pos(root),
+            format!(
+                "expected a <routes> or <scenarios> root element, found <{}>",
+                root.tag_name().name()
+            ),
+        ));
+    }
+    let mut out = ScenarioMap::new();
+    for r in root
+        .children()
+        .filter(|n| n.is_element() && n.has_tag_name("route"))
+    {
+        let id = r
+            .attribute("id")
+            .ok_or_else(|| invalid(pos(r), "<route>: missing attribute \"id\"".into()))?;
+        for n in r
+            .children()
+            .filter(|n| n.is_element() && n.has_tag_name("scenario"))
+        {
+            let at = pos(n);
+            let kind_name = n
+                .attribute("kind")
+                .ok_or_else(|| invalid(at, "<scenario>: missing attribute \"kind\"".to_string()))?;
+            let kind = EventKind::from_name(kind_name).ok_or_else(|| {
+                invalid(
+                    at,
+                    format!(
+                        "<scenario>: unknown kind \"{kind_name}\" (expected one of {})",
+                        EventKind::ALL.map(|k| k.name()).join(", ")
+                    ),
+                )
+            })?;
+            let mut spec = ScenarioSpec::new(kind, f64::NAN);
+            for a in n.attributes() {
+                let (name, v) = (a.name(), a.value());
+                let num = || -> Result<f64, ScenarioError> {
+                    match v.trim().parse::<f64>() {
+                        Ok(x) if x.is_finite() && x >= 0.0 => Ok(x),
+                        _ => Err(invalid(
+                            at,
+                            format!(
+                                "<scenario kind=\"{kind_name}\">: attribute {name}=\"{v}\" is not a non-negative number"
+                            ),
+                        )),
+                    }
+                };
+                match name {
+                    "kind" => {}
+                    "at_m" => spec.trigger_s = num()?,
+                    _ if !kind.attributes().contains(&name) => {
+                        return Err(invalid(
+                            at,
+                            format!(
+                                "<scenario kind=\"{kind_name}\">: unknown attribute \"{name}\" (expected at_m, {})",
+                                kind.attributes().join(", ")
+                            ),
+                        ))
+                    }
+                    "ahead_m" => spec.params.ahead_m = num()?,
+                    "speed" => spec.params.speed = num()?,
+                    "lead_s" => spec.params.lead_s = num()?,
+                    "brake_after_s" => spec.params.brake_after_s = num()?,
+                    "decel" => {
+                        spec.params.decel = num()?;
+                        if spec.params.decel <= 0.0 {
+                            return Err(invalid(
+                                at,
+                                format!("<scenario kind=\"{kind_name}\">: decel must be > 0"),
+                            ));
+                        }
+                    }
+                    "hold_s" => spec.params.hold_s = num()?,
+                    "headway_s" => spec.params.headway_s = num()?,
+                    "count" => {
+                        spec.params.count = v.trim().parse().map_err(|_| {
+                            invalid(
+                                at,
+                                format!("<scenario kind=\"{kind_name}\">: count=\"{v}\" is not a whole number"),
+                            )
+                        })?
+                    }
+                    "side" => {
+                        spec.params.side = match v {
+                            "right" => Side::Right,
+                            "left" => Side::Left,
+                            _ => {
+                                return Err(invalid(
+                                    at,
+                                    format!("<scenario kind=\"{kind_name}\">: side=\"{v}\" (expected right or left)"),
+                                ))
+                            }
+                        }
+                    }
+                    _ => unreachable!("every listed attribute is handled"),
+                }
+            }
+            if spec.trigger_s.is_nan() {
+                return Err(invalid(
+                    at,
+                    format!("<scenario kind=\"{kind_name}\">: missing attribute \"at_m\""),
+                ));
+            }
+            out.entry(id.to_string()).or_default().push(spec);
+        }
+    }
+    for v in out.values_mut() {
+        v.sort_by(|a, b| a.trigger_s.total_cmp(&b.trigger_s));
+    }
+    Ok(out)
+}
+
+/// A scenario file for these events (readable by [`parse_scenarios`]).
+pub fn scenarios_xml(map: &ScenarioMap) -> String {
+    let mut s = String::from("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<scenarios>\n");
+    for (id, specs) in map {
+        let _ = writeln!(s, "  <route id=\"{}\">", xml_escape(id));
+        for sp in specs {
+            let _ = writeln!(s, "    {}", sp.to_xml());
+        }
+        s.push_str("  </route>\n");
+    }
+    s.push_str("</scenarios>\n");
+    s
+}
+
+fn xml_escape(s: &str) -> String {
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+        .replace('"', "&quot;")
+}
+
+/// The `<scenario .../>` element of one spec (only its kind's attributes).
+pub(super) fn spec_xml(spec: &ScenarioSpec) -> String {
+    let p = &spec.params;
+    let mut s = format!(
+        "<scenario kind=\"{}\" at_m=\"{}\"",
+        spec.kind.name(),
+        fmt_num(spec.trigger_s)
+    );
+    for a in spec.kind.attributes() {
+        let v = match *a {
+            "ahead_m" => fmt_num(p.ahead_m),
+            "speed" => fmt_num(p.speed),
+            "lead_s" => fmt_num(p.lead_s),
+            "side" => p.side.name().to_string(),
+            "brake_after_s" => fmt_num(p.brake_after_s),
+            "decel" => fmt_num(p.decel),
+            "hold_s" => fmt_num(p.hold_s),
+            "count" => p.count.to_string(),
+            "headway_s" => fmt_num(p.headway_s),
+            _ => continue,
+        };
+        let _ = write!(s, " {a}=\"{v}\"");
+    }
+    s.push_str("/>");
+    s
+}
+
+fn fmt_num(v: f64) -> String {
+    let r = (v * 1000.0).round() / 1000.0;
+    format!("{r}")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn spec(kind: EventKind, at: f64) -> ScenarioSpec {
+        ScenarioSpec::new(kind, at)
+    }
+
+    /// The bytes the writer has always written.
+    #[test]
+    fn scenario_file_bytes_are_pinned() {
+        let mut ped = spec(EventKind::PedestrianCrossing, 12.3456);
+        ped.params.side = Side::Left;
+        let mut map = ScenarioMap::new();
+        map.insert(
+            "0".into(),
+            vec![spec(EventKind::HardBrakingLeader, 20.0), ped],
+        );
+        map.insert("e".into(), Vec::new());
+        map.insert(
+            "7".into(),
+            vec![
+                spec(EventKind::RedLightRunner, 0.0004),
+                spec(EventKind::OncomingLeftTurn, 1e6 / 3.0),
+            ],
+        );
+        let want = r#"<?xml version="1.0" encoding="UTF-8"?>
+<scenarios>
+  <route id="0">
+    <scenario kind="hard_braking_leader" at_m="20" ahead_m="22" speed="0" brake_after_s="3" decel="8" hold_s="4"/>
+    <scenario kind="pedestrian_crossing" at_m="12.346" ahead_m="35" speed="1.4" lead_s="0.5" side="left"/>
+  </route>
+  <route id="7">
+    <scenario kind="red_light_runner" at_m="0" speed="12" lead_s="1" side="right"/>
+    <scenario kind="oncoming_left_turn" at_m="333333.333" speed="10" lead_s="0" count="2" headway_s="2"/>
+  </route>
+  <route id="e">
+  </route>
+</scenarios>
+"#;
+        assert_eq!(scenarios_xml(&map), want);
+        assert_eq!(
+            scenarios_xml(&ScenarioMap::new()),
+            "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<scenarios>\n</scenarios>\n"
+        );
+        assert_eq!(
+            spec(EventKind::RedLightRunner, 5.0).to_xml(),
+            r#"<scenario kind="red_light_runner" at_m="5" speed="12" lead_s="1" side="right"/>"#
+        );
+    }
+}
