@@ -37,7 +37,7 @@
 //! | `place.rs` | [`Placement`] and [`place`]; helpers on the dense route and the net |
 //! | `generate.rs` | the seeded generator [`place_events`] |
 //! | `live.rs` | [`Command`], [`Running`] and the vehicle insertions the vehicle kinds share |
-//! | `xml.rs` | reading `<scenario>` elements (roxmltree) and writing them |
+//! | `xml.rs` | reading `<scenario>` elements (roxmltree) and writing them (quick-xml) |
 //!
 //! Placement is a pure function of (net, planned route, spec): where each actor
 //! appears does not depend on time or on SUMO; only when actors are inserted depends

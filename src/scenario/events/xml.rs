@@ -1,10 +1,12 @@
 //! `<scenario>` elements: read from a route file or a scenario file
-//! ([`parse_scenarios`], roxmltree) and written back ([`scenarios_xml`]). Numbers are
-//! written rounded to the millimetre (or millisecond), shortest form (`20`, `7.5`).
+//! ([`parse_scenarios`], roxmltree) and written back ([`scenarios_xml`], a quick-xml
+//! writer). Numbers are written rounded to the millimetre (or millisecond), shortest
+//! form (`20`, `7.5`).
 
 use super::{EventKind, ScenarioSpec, Side};
+use quick_xml::events::{BytesDecl, BytesEnd, BytesStart, BytesText, Event};
+use quick_xml::Writer;
 use std::collections::BTreeMap;
-use std::fmt::Write as _;
 use std::path::Path;
 
 /// A scenario file (or a route file's `<scenario>` elements) that cannot be used.
@@ -173,35 +175,46 @@ pub fn parse_scenarios(text: &str, origin: &str) -> Result<ScenarioMap, Scenario
     Ok(out)
 }
 
-/// A scenario file for these events (readable by [`parse_scenarios`]).
+/// A scenario file for these events (readable by [`parse_scenarios`]): an XML
+/// declaration, `<scenarios>`, a `<route id=..>` per route (in id order, also those
+/// with no events), its events one per line; two spaces of indent per level, a newline
+/// at the end.
 pub fn scenarios_xml(map: &ScenarioMap) -> String {
-    let mut s = String::from("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<scenarios>\n");
-    for (id, specs) in map {
-        let _ = writeln!(s, "  <route id=\"{}\">", xml_escape(id));
-        for sp in specs {
-            let _ = writeln!(s, "    {}", sp.to_xml());
-        }
-        s.push_str("  </route>\n");
-    }
-    s.push_str("</scenarios>\n");
-    s
-}
-
-fn xml_escape(s: &str) -> String {
-    s.replace('&', "&amp;")
-        .replace('<', "&lt;")
-        .replace('>', "&gt;")
-        .replace('"', "&quot;")
-}
-
-/// The `<scenario .../>` element of one spec (only its kind's attributes).
-pub(super) fn spec_xml(spec: &ScenarioSpec) -> String {
-    let p = &spec.params;
-    let mut s = format!(
-        "<scenario kind=\"{}\" at_m=\"{}\"",
-        spec.kind.name(),
-        fmt_num(spec.trigger_s)
+    let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
+    write(
+        &mut w,
+        Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)),
     );
+    write(&mut w, Event::Start(BytesStart::new("scenarios")));
+    for (id, specs) in map {
+        write(
+            &mut w,
+            Event::Start(BytesStart::new("route").with_attributes([("id", id.as_str())])),
+        );
+        for sp in specs {
+            write(&mut w, Event::Empty(spec_element(sp)));
+        }
+        write(&mut w, Event::End(BytesEnd::new("route")));
+    }
+    write(&mut w, Event::End(BytesEnd::new("scenarios")));
+    // The last newline is text, not indentation.
+    write(&mut w, Event::Text(BytesText::new("\n")));
+    into_string(w)
+}
+
+/// The `<scenario .../>` element of one spec (only its kind's attributes, in the
+/// kind's order), on its own.
+pub(super) fn spec_xml(spec: &ScenarioSpec) -> String {
+    let mut w = Writer::new(Vec::new());
+    write(&mut w, Event::Empty(spec_element(spec)));
+    into_string(w)
+}
+
+fn spec_element(spec: &ScenarioSpec) -> BytesStart<'static> {
+    let p = &spec.params;
+    let mut e = BytesStart::new("scenario");
+    e.push_attribute(("kind", spec.kind.name()));
+    e.push_attribute(("at_m", fmt_num(spec.trigger_s).as_str()));
     for a in spec.kind.attributes() {
         let v = match *a {
             "ahead_m" => fmt_num(p.ahead_m),
@@ -215,15 +228,24 @@ pub(super) fn spec_xml(spec: &ScenarioSpec) -> String {
             "headway_s" => fmt_num(p.headway_s),
             _ => continue,
         };
-        let _ = write!(s, " {a}=\"{v}\"");
+        e.push_attribute((*a, v.as_str()));
     }
-    s.push_str("/>");
-    s
+    e
 }
 
+/// Rounded to 3 decimals, in Rust's shortest form.
 fn fmt_num(v: f64) -> String {
     let r = (v * 1000.0).round() / 1000.0;
     format!("{r}")
+}
+
+fn write(w: &mut Writer<Vec<u8>>, event: Event<'_>) {
+    w.write_event(event)
+        .expect("writing XML to memory does not fail");
+}
+
+fn into_string(w: Writer<Vec<u8>>) -> String {
+    String::from_utf8(w.into_inner()).expect("quick-xml writes the UTF-8 it is given")
 }
 
 #[cfg(test)]
@@ -234,7 +256,7 @@ mod tests {
         ScenarioSpec::new(kind, at)
     }
 
-    /// The bytes the writer has always written.
+    /// The bytes the writer has always written (before quick-xml, by `format!`).
     #[test]
     fn scenario_file_bytes_are_pinned() {
         let mut ped = spec(EventKind::PedestrianCrossing, 12.3456);
@@ -275,5 +297,32 @@ mod tests {
             spec(EventKind::RedLightRunner, 5.0).to_xml(),
             r#"<scenario kind="red_light_runner" at_m="5" speed="12" lead_s="1" side="right"/>"#
         );
+    }
+
+    /// Route ids are escaped as before for `& < > "`; quick-xml also escapes `'`,
+    /// tabs and line breaks (the old writer left them, and a reader turned a tab or a
+    /// line break in an attribute into a space), so every id reads back as written.
+    #[test]
+    fn route_ids_are_escaped_and_read_back() {
+        let odd = ["a&b<c>\"d", "it's\tx\ny"];
+        let map: ScenarioMap = odd
+            .iter()
+            .map(|id| {
+                (
+                    id.to_string(),
+                    vec![spec(EventKind::PedestrianCrossing, 3.0)],
+                )
+            })
+            .collect();
+        let text = scenarios_xml(&map);
+        assert!(
+            text.contains(r#"<route id="a&amp;b&lt;c&gt;&quot;d">"#),
+            "{text}"
+        );
+        assert!(
+            text.contains(r#"<route id="it&apos;s&#9;x&#10;y">"#),
+            "{text}"
+        );
+        assert_eq!(parse_scenarios(&text, "t").unwrap(), map);
     }
 }
