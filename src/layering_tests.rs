@@ -135,3 +135,30 @@ fn the_checker_sees_paths_and_skips_comments() {
     assert_eq!(f.get("provision"), Some(&0));
     assert_eq!(f.get("bench"), Some(&2));
 }
+
+/// Scripted events are data in `scenario` and run by `sim` (DESIGN.md): nothing in
+/// `scenario` talks to SUMO, though the floors would allow `traci`.
+#[test]
+fn scenario_does_not_use_traci() {
+    let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("src");
+    let mut files = Vec::new();
+    rust_files(&src.join("scenario"), &mut files);
+    assert!(!files.is_empty());
+    let mut uses = Vec::new();
+    for f in files {
+        let text = std::fs::read_to_string(&f).unwrap();
+        for (line, used) in crate_paths(&text) {
+            if used == "traci" {
+                uses.push(format!(
+                    "{}:{line}",
+                    f.strip_prefix(&src).unwrap_or(&f).display()
+                ));
+            }
+        }
+    }
+    assert!(
+        uses.is_empty(),
+        "scenario uses traci at {}",
+        uses.join(", ")
+    );
+}
