@@ -31,7 +31,7 @@
 //! - [`world`]: one tick's snapshot (ego, actors as boxes, light states).
 //! - [`scenario`]: route files (leaderboard XML), route generation, the route planner
 //!   (dense route, sparse plan, target points and commands), traffic demand,
-//!   scripted events as data.
+//!   scripted events as data (one file per kind; their commands as plain data).
 //! - [`control`]: Transfuser's PID waypoint controller; the kinematic bicycle model.
 //! - [`model`]: the driving models in candle (ResNet trunks, Transfuser fusion, the TAT
 //!   decoder, GRU and CILRS baselines), their configs and safetensors I/O.
@@ -44,7 +44,8 @@
 //! - [`agent`]: the `Agent` trait, the privileged expert, neural agents.
 //! - [`train`]: training samples from the logs (sensors re-rendered, augmented).
 //! - [`sim`]: one episode, tick by tick: SUMO, world snapshot, agent, vehicle model,
-//!   criteria; episode observers.
+//!   criteria; episode observers; the scripted-event runner (events' commands as TraCI
+//!   calls).
 //! - [`eval`]: the batch runner (jobs, resume, shards) and scenario regression.
 //! - [`record`]: recordings of a run for people (camera, BEV, top-down PNGs and a GIF).
 //! - [`bench`](mod@bench): measured speed beside the alternatives (`tat-sumo bench`).
