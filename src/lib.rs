@@ -15,7 +15,7 @@
 //! | 2 | [`traci`], [`net`], [`world`] |
 //! | 3 | [`scenario`], [`control`], [`model`] |
 //! | 4 | [`sensors`], [`score`] |
-//! | 5 | [`dataset`], [`plot`] |
+//! | 5 | [`dataset`], [`draw`] |
 //! | 6 | [`agent`], [`train`] |
 //! | 7 | [`sim`] |
 //! | 8 | [`eval`], [`record`] |
@@ -40,7 +40,8 @@
 //! - [`score`]: leaderboard 1.0 criteria, penalties, scores, results.json and
 //!   summary.md — pure, no SUMO.
 //! - [`dataset`]: the training-data log (frames of the expert's drives) and reading it.
-//! - [`plot`]: a PNG per route: the map, the route, the driven path, the infractions.
+//! - [`draw`]: pictures for people, drawn and encoded with kept crates: a PNG per
+//!   route (the map, the route, the driven path, the infractions), PNG encoding.
 //! - [`agent`]: the `Agent` trait, the privileged expert, neural agents.
 //! - [`train`]: training samples from the logs (sensors re-rendered, augmented).
 //! - [`sim`]: one episode, tick by tick: SUMO, world snapshot, agent, vehicle model,
@@ -60,11 +61,11 @@ pub mod bench;
 pub mod cli;
 pub mod control;
 pub mod dataset;
+pub mod draw;
 pub mod eval;
 pub mod geom;
 pub mod model;
 pub mod net;
-pub mod plot;
 pub mod provision;
 pub mod record;
 pub mod scenario;

@@ -6,7 +6,7 @@
 //! recording (the files written so far stay) and is reported by [`Recorder::error`];
 //! the drive goes on.
 
-use crate::plot::encode_png;
+use crate::draw::encode_png;
 use crate::sensors::topdown::{self, Overlay, TopDownConfig};
 use crate::sensors::Sensing;
 use crate::sensors::Sensors;

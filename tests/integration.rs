@@ -2,6 +2,7 @@
 
 mod criteria;
 mod dataset;
+mod draw;
 mod events;
 mod net_info;
 mod net_route;

@@ -6,8 +6,8 @@ use crate::dataset::{
     read_frames, render_frame, Dataset, DatasetIndex, FrameLogger, RouteEntry, Stats, FORMAT,
     FRAME_EVERY_TICKS,
 };
+use crate::draw::encode_png;
 use crate::eval::batch::run_batch_observed;
-use crate::plot::encode_png;
 use crate::sensors::{SceneConfig, Sensing, SensorRig};
 use crate::sim::TickObserver;
 use anyhow::{bail, Context};

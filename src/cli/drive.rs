@@ -256,7 +256,7 @@ fn report_route(
             )
         })
         .collect();
-    let opts = crate::plot::PlotOptions {
+    let opts = crate::draw::RouteMapOptions {
         title: Some(format!(
             "{} DS {:.1} RC {:.1}",
             rec.route_id, rec.scores.score_composed.0, rec.scores.score_route.0
@@ -264,7 +264,7 @@ fn report_route(
         ..Default::default()
     };
     let path = out.join(format!("route_{}.png", plan.id));
-    if let Err(e) = crate::plot::render_route_png(net, plan, &ep.driven, &marks, &path, &opts) {
+    if let Err(e) = crate::draw::render_route_png(net, plan, &ep.driven, &marks, &path, &opts) {
         tracing::warn!(error = %e, "could not write {}", path.display());
     }
 }

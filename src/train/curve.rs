@@ -2,7 +2,7 @@
 //! polyline per series over a shared y range, a light grid, no text (the CSV holds the
 //! numbers).
 
-use crate::plot::encode_png;
+use crate::draw::encode_png;
 
 /// Draw `series` (name, colour, one value per epoch) into a `width × height` PNG.
 pub fn loss_curve_png(series: &[(&str, [u8; 3], Vec<f64>)], width: u32, height: u32) -> Vec<u8> {

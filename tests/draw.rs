@@ -1,0 +1,128 @@
+//! Pictures for people (`tat_sumo::draw`): the route map and PNG encoding — right
+//! pixels where the elements are, valid PNGs of them, and the same bytes for the same
+//! inputs.
+
+use tat_sumo::geom::{Point2, Vector2};
+use tat_sumo::net::Net;
+use tat_sumo::scenario::{plan_route, Coords, PlanOptions, PlannedRoute, RouteFile};
+
+fn town05() -> Net {
+    Net::from_file(super::util::root().join("sumo-nets/town05.net.xml")).unwrap()
+}
+
+fn short_route(net: &Net, id: &str) -> PlannedRoute {
+    let f = RouteFile::read(
+        &super::util::root().join("routes/town05_short.xml"),
+        Coords::Net,
+    )
+    .unwrap();
+    let r = f.routes.iter().find(|r| r.id == id).unwrap();
+    plan_route(net, r, &PlanOptions::default()).unwrap()
+}
+
+/// Keep a test's picture for a look by eye: into `$TAT_SUMO_DRAW_OUT/<name>` when set.
+fn keep(name: &str, png: &[u8]) {
+    if let Ok(dir) = std::env::var("TAT_SUMO_DRAW_OUT") {
+        std::fs::create_dir_all(&dir).unwrap();
+        std::fs::write(std::path::Path::new(&dir).join(name), png).unwrap();
+    }
+}
+
+/// Decode a PNG with the `png` crate: width, height and 8-bit RGB pixels.
+fn decode(png: &[u8]) -> (u32, u32, Vec<u8>) {
+    let mut r = png::Decoder::new(std::io::Cursor::new(png))
+        .read_info()
+        .unwrap();
+    let mut buf = vec![0; r.output_buffer_size().unwrap()];
+    let info = r.next_frame(&mut buf).unwrap();
+    assert_eq!(info.color_type, png::ColorType::Rgb);
+    assert_eq!(info.bit_depth, png::BitDepth::Eight);
+    buf.truncate(info.buffer_size());
+    (info.width, info.height, buf)
+}
+
+mod route_map {
+    use super::*;
+    use tat_sumo::draw::route::*;
+
+    #[test]
+    fn route_picture_shows_route_driven_path_and_infractions_deterministically() {
+        let net = town05();
+        let r = short_route(&net, "4");
+        let n = r.dense.len();
+        // Driven: the first two thirds of the route, 2.5 m to its left.
+        let driven: Vec<Point2> = r.dense[..2 * n / 3]
+            .iter()
+            .map(|d| d.p + Vector2::new(-d.yaw.sin(), d.yaw.cos()) * 2.5)
+            .collect();
+        let crash = driven[n / 3];
+        let beside = r.dense[n / 2].p + Vector2::new(12.0, 12.0);
+        let infractions = [(crash, "collisions_vehicle"), (beside, "red_light")];
+        let opts = RouteMapOptions {
+            title: Some("town05 route 4".into()),
+            ..RouteMapOptions::default()
+        };
+        let img = render_route(&net, &r, &driven, &infractions, &opts);
+        assert_eq!(img, render_route(&net, &r, &driven, &infractions, &opts));
+        // About 1000 px on the map's long side, the key beside it.
+        assert!(img.width >= 1000 && img.width <= 1400, "{}", img.width);
+        assert!(img.height >= 420 && img.height <= 1001, "{}", img.height);
+        let at = |p: Point2| {
+            let (x, y) = img.to_px(p);
+            img.pixel(x as u32, y as u32)
+        };
+        // The route where no driven path covers it: the last third.
+        assert_eq!(at(r.dense[n - 40].p), ROUTE);
+        // The driven path: green before the first infraction, red after it.
+        assert_eq!(at(driven[n / 6]), DRIVEN);
+        assert_eq!(at(driven[n / 2 + 10]), DRIVEN_AFTER_INFRACTION);
+        // Infraction markers where they happened, in their colours.
+        assert_eq!(at(crash), infraction_style("collisions_vehicle").color);
+        assert_eq!(at(beside), [210, 0, 130]);
+        // Start and end markers.
+        assert_eq!(at(r.dense[0].p), START);
+        assert_eq!(at(r.dense[n - 1].p), END);
+        // Road away from the route is grey, sidewalks lighter.
+        let lane = net.lane_by_id("C0C1_1").unwrap();
+        assert_eq!(at(net.lane(lane).point_at(10.0)), ROAD);
+        let walk = net.lane_by_id("C0C1_0").unwrap();
+        assert_eq!(at(net.lane(walk).point_at(30.0)), SIDEWALK);
+        // The key: a white panel right of the map, with dark text in it.
+        let panel: Vec<[u8; 3]> = (img.width - 290..img.width)
+            .flat_map(|x| (0..img.height).map(move |y| (x, y)))
+            .map(|(x, y)| img.pixel(x, y))
+            .collect();
+        let white = panel.iter().filter(|p| **p == [255, 255, 255]).count();
+        let dark = panel.iter().filter(|p| p.iter().all(|&v| v < 80)).count();
+        assert!(white > panel.len() / 2, "{white} of {} white", panel.len());
+        assert!(dark > 500, "{dark} dark pixels of text in the key");
+        // The file: valid PNG of these pixels, same bytes each time.
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("sub/route_4.png");
+        render_route_png(&net, &r, &driven, &infractions, &path, &opts).unwrap();
+        let bytes = std::fs::read(&path).unwrap();
+        assert_eq!(bytes, img.to_png());
+        let (w, h, rgb) = decode(&bytes);
+        assert_eq!((w, h), (img.width, img.height));
+        assert!(rgb == img.rgb, "decoded pixels differ");
+        keep("route_4.png", &bytes);
+    }
+
+    #[test]
+    fn infraction_kinds_map_to_the_key() {
+        for (k, label) in [
+            ("collisions_vehicle", "collision vehicle"),
+            ("collision_pedestrian", "collision pedestrian"),
+            ("collisions_layout", "collision layout"),
+            ("red_light", "red light"),
+            ("stop_infraction", "stop sign"),
+            ("outside_route_lanes", "off route"),
+            ("route_dev", "route deviation"),
+            ("vehicle_blocked", "blocked"),
+            ("route_timeout", "timeout"),
+            ("something_else", "other"),
+        ] {
+            assert_eq!(infraction_style(k).label, label, "{k}");
+        }
+    }
+}
