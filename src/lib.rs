@@ -18,7 +18,7 @@
 //! | 5 | [`dataset`], [`draw`] |
 //! | 6 | [`agent`], [`train`] |
 //! | 7 | [`sim`] |
-//! | 8 | [`eval`], [`record`] |
+//! | 8 | [`eval`] |
 //! | 9 | [`bench`](mod@bench) |
 //! | 10 | [`cli`] |
 //!
@@ -41,13 +41,13 @@
 //!   summary.md — pure, no SUMO.
 //! - [`dataset`]: the training-data log (frames of the expert's drives) and reading it.
 //! - [`draw`]: pictures for people, drawn and encoded with kept crates: a PNG per
-//!   route (the map, the route, the driven path, the infractions), PNG encoding.
+//!   route (the map, the route, the driven path, the infractions), the top-down view,
+//!   recordings of a drive (camera, BEV, top-down PNGs and a GIF), PNG encoding.
 //! - [`agent`]: the `Agent` trait, the privileged expert, neural agents.
 //! - [`train`]: training samples from the logs (sensors re-rendered, augmented).
 //! - [`sim`]: one episode, tick by tick: SUMO, world snapshot, agent, vehicle model,
 //!   criteria; episode observers.
 //! - [`eval`]: the batch runner (jobs, resume, shards) and scenario regression.
-//! - [`record`]: recordings of a run for people (camera, BEV, top-down PNGs and a GIF).
 //! - [`bench`](mod@bench): measured speed beside the alternatives (`tat-sumo bench`).
 //! - [`cli`]: clap commands turning arguments into validated configs.
 //!
@@ -67,7 +67,6 @@ pub mod geom;
 pub mod model;
 pub mod net;
 pub mod provision;
-pub mod record;
 pub mod scenario;
 pub mod score;
 pub mod sensors;

@@ -1,8 +1,9 @@
-//! Pictures for people (`tat_sumo::draw`): the route map and PNG encoding — right
-//! pixels where the elements are, valid PNGs of them, and the same bytes for the same
-//! inputs.
+//! Pictures for people (`tat_sumo::draw`): the route map, the top-down view and PNG
+//! encoding — right pixels where the elements are, valid PNGs of them,
+//! and the same bytes for the same inputs.
 
-use tat_sumo::geom::{Point2, Vector2};
+use std::collections::BTreeMap;
+use tat_sumo::geom::{Point2, Pose2, Vector2};
 use tat_sumo::net::Net;
 use tat_sumo::scenario::{plan_route, Coords, PlanOptions, PlannedRoute, RouteFile};
 
@@ -124,5 +125,63 @@ mod route_map {
         ] {
             assert_eq!(infraction_style(k).label, label, "{k}");
         }
+    }
+}
+
+mod topdown {
+    use super::*;
+    use tat_sumo::draw::topdown::{render, Overlay, TopDownConfig};
+    use tat_sumo::sensors::{Scene, SceneConfig};
+    use tat_sumo::world::{Ego, World};
+
+    #[test]
+    fn top_down_view_shows_ego_target_and_waypoints_forward_up() {
+        let net = town05();
+        let scene = Scene::build(&net, &SceneConfig::default());
+        let r = short_route(&net, "4");
+        let d = r.dense[20];
+        let w = World {
+            time: 0.0,
+            ego: Ego {
+                pose: Pose2::new(d.p.x, d.p.y, d.yaw),
+                speed: 0.0,
+                length: 4.5,
+                width: 1.8,
+                height: 1.5,
+            },
+            actors: vec![],
+            lights: BTreeMap::new(),
+        };
+        // The route from 5 m ahead on (its points are 1 m apart).
+        let route: Vec<Point2> = r.dense[25..100].iter().map(|d| d.p).collect();
+        let overlay = Overlay {
+            route: &route,
+            target: Some(Point2::new(10.0, 0.0)),
+            waypoints: &[Point2::new(5.0, 2.0)],
+        };
+        let cfg = TopDownConfig::default();
+        let img = render(&scene, &w, &overlay, &cfg);
+        assert_eq!(img.len(), 3 * 256 * 256);
+        assert_eq!(img, render(&scene, &w, &overlay, &cfg));
+        // Ego at (row 192, col 128); 0.2 m a pixel, forward up, left to the left.
+        let px = |row: usize, col: usize| {
+            let i = (row * 256 + col) * 3;
+            [img[i], img[i + 1], img[i + 2]]
+        };
+        assert_eq!(px(192, 128), [230, 30, 30], "the ego");
+        assert_eq!(px(192 - 50, 128), [230, 40, 230], "the target 10 m ahead");
+        assert_eq!(
+            px(192 - 25, 128 - 10),
+            [250, 220, 40],
+            "a waypoint 2 m left"
+        );
+        // The route ahead as blue dots, some of them beyond the target.
+        let blue = (0..256 * 256)
+            .filter(|&i| img[i * 3..i * 3 + 3] == [40, 110, 240])
+            .count();
+        assert!(blue > 20, "{blue} route pixels");
+        let png = tat_sumo::draw::encode_png(256, 256, &img);
+        keep("topdown.png", &png);
+        assert_eq!(decode(&png), (256, 256, img));
     }
 }

@@ -11,12 +11,12 @@
 
 use std::collections::BTreeMap;
 
+use tat_sumo::draw::topdown::{self, Overlay, TopDownConfig};
 use tat_sumo::geom::{Point2, Pose2};
 use tat_sumo::net::Net;
 use tat_sumo::sensors::lidar::{self, LidarPoint};
 use tat_sumo::sensors::scene::LAMP_Z_OFFSETS;
 use tat_sumo::sensors::scene::{Lamp, LAMP_SIZE_M};
-use tat_sumo::sensors::topdown::{self, Overlay, TopDownConfig};
 use tat_sumo::sensors::Sensors;
 use tat_sumo::sensors::{
     camera, observe, Bev, CameraFrame, Class, PointCloud, Scene, SceneConfig, SensorRig, Sweep,

@@ -2,9 +2,9 @@
 
 use super::net::resolve_net;
 use crate::agent::Agent;
+use crate::draw::{RecordConfig, Recording};
 use crate::eval::batch::{run_batch, run_batch_observed, BatchConfig, Shard};
 use crate::net::{Net, NetInfo};
-use crate::record::{RecordConfig, Recorder};
 use crate::scenario::{Coords, RouteFile};
 use crate::score::{merge, summary_markdown, Results};
 use crate::sensors::{SceneConfig, Sensing, SensorRig};
@@ -341,7 +341,7 @@ pub fn run(args: RunArgs) -> anyhow::Result<ExitCode> {
     let make_observer = |_: usize, _: &crate::scenario::RouteSpec| -> Box<dyn TickObserver> {
         match (&args.record, &cfg.episode.sensing) {
             (Some(dir), Some(sensing)) => Box::new(
-                Recorder::new(dir, sensing.clone(), record_cfg.clone())
+                Recording::new(dir, sensing.clone(), record_cfg.clone())
                     .with_error_sink(record_errors.clone()),
             ),
             _ => Box::new(NoObserver),

@@ -41,6 +41,36 @@ impl Canvas {
         Canvas { pixmap }
     }
 
+    /// A canvas holding `rgb` (`width × height`, row-major).
+    pub(crate) fn from_rgb(width: u32, height: u32, rgb: &[u8]) -> Canvas {
+        let mut c = Canvas::new(width, height, [0, 0, 0]);
+        for (px, s) in c
+            .pixmap
+            .data_mut()
+            .chunks_exact_mut(4)
+            .zip(rgb.chunks_exact(3))
+        {
+            px[..3].copy_from_slice(s);
+        }
+        c
+    }
+
+    pub(crate) fn width(&self) -> u32 {
+        self.pixmap.width()
+    }
+
+    pub(crate) fn height(&self) -> u32 {
+        self.pixmap.height()
+    }
+
+    /// Set one pixel (outside the canvas: nothing).
+    pub(crate) fn set(&mut self, x: u32, y: u32, c: Rgb) {
+        if x < self.width() && y < self.height() {
+            let i = (y as usize * self.width() as usize + x as usize) * 4;
+            self.pixmap.data_mut()[i..i + 3].copy_from_slice(&c);
+        }
+    }
+
     fn fill(&mut self, path: Option<Path>, c: Rgb, rule: FillRule) {
         if let Some(path) = path {
             self.pixmap

@@ -8,7 +8,6 @@
 //!   against the scene and the actors' boxes; [`bev`]: its 2 × 256 × 256 histogram.
 //! - [`camera`]: a pinhole front camera (z-buffered triangle rasteriser, RGB, depth
 //!   and semantic images from one raster).
-//! - [`topdown`]: a map view for people (not an agent input).
 //!
 //! Every output is a pure function of (scene, world, rig, seed): the same inputs give
 //! the same bytes, which is what lets a dataset store worlds and re-render sensors.
@@ -24,7 +23,6 @@ pub mod cuboid;
 pub mod ground;
 pub mod lidar;
 pub mod scene;
-pub mod topdown;
 
 pub use bev::{Bev, BevConfig};
 pub use camera::{CameraConfig, CameraFrame};

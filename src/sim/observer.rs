@@ -1,10 +1,13 @@
 //! Watching an episode tick by tick: recordings and the training-data log plug in
 //! here without the episode knowing about either. The training-data log
-//! ([`FrameLogger`]) is fed from here; its file format is `dataset`'s.
+//! ([`FrameLogger`]) is fed from here, its file format is `dataset`'s; so is a
+//! recording ([`Recording`]), whose pictures and files are `draw`'s.
 
 use crate::agent::AgentOutput;
 use crate::control::Control;
 use crate::dataset::{Frame, FrameLogger, FRAME_EVERY_TICKS};
+use crate::draw::topdown::Overlay;
+use crate::draw::Recording;
 use crate::geom::Point2;
 use crate::scenario::route_planner::RoadOption;
 use crate::scenario::PlannedRoute;
@@ -71,6 +74,37 @@ impl TickObserver for FrameLogger {
             sensor_seed: view.sensor_seed,
             digest: String::new(),
         });
+    }
+
+    fn on_finish(&mut self, _record: &RouteRecord) {
+        self.finish();
+    }
+}
+
+/// Route points ahead of the ego that a recording's top-down view shows.
+const RECORDED_ROUTE_POINTS: usize = 80;
+
+impl TickObserver for Recording {
+    fn wants(&self, tick: u64) -> Sensors {
+        Recording::wants(self, tick)
+    }
+
+    fn on_tick(&mut self, view: &TickView<'_>) {
+        if !self.records(view.tick) {
+            return;
+        }
+        let ahead = &view.plan.dense[view.progress.min(view.plan.dense.len())..];
+        let route: Vec<Point2> = ahead
+            .iter()
+            .take(RECORDED_ROUTE_POINTS)
+            .map(|p| p.p)
+            .collect();
+        let overlay = Overlay {
+            route: &route,
+            target: Some(view.target),
+            waypoints: view.output.map(|o| o.waypoints.as_slice()).unwrap_or(&[]),
+        };
+        self.record(view.tick, view.world, view.observation, &overlay);
     }
 
     fn on_finish(&mut self, _record: &RouteRecord) {
