@@ -42,7 +42,8 @@
 //! - [`dataset`]: the training-data log (frames of the expert's drives) and reading it.
 //! - [`draw`]: pictures for people, drawn and encoded with kept crates: a PNG per
 //!   route (the map, the route, the driven path, the infractions), the top-down view,
-//!   recordings of a drive (camera, BEV, top-down PNGs and a GIF), PNG encoding.
+//!   recordings of a drive (camera, BEV, top-down PNGs and a GIF), loss curves, PNG
+//!   encoding.
 //! - [`agent`]: the `Agent` trait, the privileged expert, neural agents.
 //! - [`train`]: training samples from the logs (sensors re-rendered, augmented).
 //! - [`sim`]: one episode, tick by tick: SUMO, world snapshot, agent, vehicle model,

@@ -1,5 +1,5 @@
-//! Pictures for people (`tat_sumo::draw`): the route map, the top-down view and PNG
-//! encoding — right pixels where the elements are, valid PNGs of them,
+//! Pictures for people (`tat_sumo::draw`): the route map, the top-down view, the loss
+//! curve and PNG encoding — right pixels where the elements are, valid PNGs of them,
 //! and the same bytes for the same inputs.
 
 use std::collections::BTreeMap;
@@ -183,5 +183,42 @@ mod topdown {
         let png = tat_sumo::draw::encode_png(256, 256, &img);
         keep("topdown.png", &png);
         assert_eq!(decode(&png), (256, 256, img));
+    }
+}
+
+mod loss_curve {
+    use super::*;
+    use tat_sumo::draw::curve::loss_curve_png;
+
+    #[test]
+    fn loss_curve_is_a_deterministic_png_with_both_series() {
+        let series = [
+            ("train loss", [40, 110, 240], vec![3.0, 2.0, 1.5, 1.2, 1.1]),
+            (
+                "val loss",
+                [230, 120, 30],
+                vec![3.2, 2.4, f64::NAN, 1.6, 1.5],
+            ),
+        ];
+        let png = loss_curve_png(&series, 640, 360);
+        assert_eq!(png, loss_curve_png(&series, 640, 360));
+        keep("loss.png", &png);
+        let (w, h, rgb) = decode(&png);
+        assert_eq!((w, h), (640, 360));
+        let count = |c: [u8; 3]| rgb.chunks(3).filter(|p| *p == c).count();
+        assert!(count([40, 110, 240]) > 300, "train loss line");
+        assert!(count([230, 120, 30]) > 300, "val loss line");
+        // The first train point (epoch 1, the top of the range at 3.2 → 3.0) and the
+        // lowest point (epoch 5, 1.1, the bottom): 16 px margins.
+        let at = |x: usize, y: usize| {
+            let i = (y * 640 + x) * 3;
+            [rgb[i], rgb[i + 1], rgb[i + 2]]
+        };
+        let y = |v: f64| (344.0 - 328.0 * (v - 1.1) / 2.1) as usize;
+        assert_eq!(at(16, y(3.0)), [40, 110, 240]);
+        assert_eq!(at(623, y(1.1)), [40, 110, 240]);
+        // No values: the grid alone, still a PNG.
+        let (w, h, _) = decode(&loss_curve_png(&[], 10, 10));
+        assert_eq!((w, h), (32, 32));
     }
 }

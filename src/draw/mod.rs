@@ -7,6 +7,7 @@
 //! - [`topdown`]: a top-down view around the ego, turning with it (recordings).
 //! - [`recording`]: a recording of a drive — per tick, PNGs of the camera, the LiDAR
 //!   BEV and the top-down view, and one animated GIF of the three side by side.
+//! - [`curve`]: a line chart of per-epoch values (a training's `loss.png`).
 //! - [`encode_png`]: 8-bit RGB pixels as PNG bytes (the camera, the BEV, the maps).
 //!
 //! Units and frames: pictures are RGB, row-major from the top-left, 8 bits a channel;
@@ -23,6 +24,7 @@
 //! is plain arithmetic on the inputs: the same inputs give the same bytes.
 
 mod canvas;
+pub mod curve;
 mod encode;
 pub mod recording;
 pub mod route;

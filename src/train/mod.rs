@@ -1,8 +1,7 @@
 //! Training: samples rendered on the fly from logged frames ([`samples`]), with
-//! augmentation; the training loop over a [`model`](crate::model) ([`trainer`]); the
-//! loss curve ([`curve`]).
+//! augmentation; the training loop over a [`model`](crate::model) ([`trainer`]), which
+//! writes the loss curve with [`draw::curve`](crate::draw::curve).
 
-pub mod curve;
 pub mod samples;
 pub mod trainer;
 

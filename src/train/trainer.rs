@@ -496,7 +496,7 @@ fn write_metrics(out: &Path, rows: &[EpochRow]) -> Result<(), TrainError> {
     }
     let path = out.join("metrics.csv");
     std::fs::write(&path, csv).map_err(io(&path))?;
-    let png = super::curve::loss_curve_png(
+    let png = crate::draw::curve::loss_curve_png(
         &[
             (
                 "train loss",
