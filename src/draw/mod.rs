@@ -1,6 +1,6 @@
 //! Pictures for people: what a run, a recording or a training looks like. Nothing here
-//! is an agent's input or feeds a score; the sensors an agent sees are
-//! [`sensors`](crate::sensors)'.
+//! is an agent's input or feeds a score (what an agent sees is synthesised in
+//! [`sensors`](crate::sensors)).
 //!
 //! - [`route`]: a PNG per route — the map around it, the planned route, the driven
 //!   path, start and end, every infraction, and a key (`OUT/route_<id>.png`).
@@ -20,8 +20,9 @@
 //! round joins, circles; `ab_glyph` gives the outlines of a real font's glyphs, which
 //! tiny-skia fills like any path, so text is as smooth as the rest; the font is Hack,
 //! shipped inside the `epaint_default_fonts` crate (egui's), so no system font is
-//! needed where the pictures are made; `png` encodes, `gif` the animation. All of it
-//! is plain arithmetic on the inputs: the same inputs give the same bytes.
+//! needed where the pictures are made; `png` encodes, `gif` the animation. None of it
+//! reads a clock, a random source or the system: a build gives the same bytes for the
+//! same inputs (the tests check it).
 
 mod canvas;
 pub mod curve;

@@ -1,5 +1,5 @@
 //! Recordings of a drive for people: per frame, PNGs of the front camera, the LiDAR BEV
-//! histogram and a [`topdown`](super::topdown) view, and one animated GIF of the three
+//! histogram and a [`topdown`] view, and one animated GIF of the three
 //! side by side.
 //!
 //! Layout under the recording's folder: `camera/NNNNNN.png`, `bev/NNNNNN.png`,
