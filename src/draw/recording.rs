@@ -197,8 +197,10 @@ impl Recording {
     }
 }
 
-/// The panels (width, height, RGB) side by side, each scaled (bilinear) to `height`:
-/// the strip's width, height and RGB.
+/// The panels (width, height, RGB) side by side, each scaled to `height`: the strip's
+/// width, height and RGB. Nearest-pixel scaling: small marks (the target, the
+/// waypoints) keep their colours, and the GIF's palette and size stay small (bilinear
+/// made the README's 128 px recording 1.6 times as large).
 fn strip(panels: &[(u32, u32, &[u8])], height: u32) -> (u32, u32, Vec<u8>) {
     let widths: Vec<u32> = panels
         .iter()
@@ -207,7 +209,7 @@ fn strip(panels: &[(u32, u32, &[u8])], height: u32) -> (u32, u32, Vec<u8>) {
     let w: u32 = widths.iter().sum();
     let mut out = Canvas::new(w, height, [0, 0, 0]);
     let paint = PixmapPaint {
-        quality: FilterQuality::Bilinear,
+        quality: FilterQuality::Nearest,
         ..PixmapPaint::default()
     };
     let mut x0 = 0;
