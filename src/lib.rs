@@ -16,10 +16,10 @@
 //! | 3 | [`traci`], [`net`] |
 //! | 4 | [`scenario`], [`control`], [`model`] |
 //! | 5 | [`sensors`], [`score`] |
-//! | 6 | [`dataset`], [`plot`] |
+//! | 6 | [`dataset`], [`draw`] |
 //! | 7 | [`agent`], [`train`] |
 //! | 8 | [`sim`] |
-//! | 9 | [`eval`], [`record`] |
+//! | 9 | [`eval`] |
 //! | 10 | [`bench`](mod@bench) |
 //! | 11 | [`cli`] |
 //!
@@ -42,14 +42,16 @@
 //! - [`score`]: leaderboard 1.0 criteria, penalties, scores, results.json and
 //!   summary.md — pure, no SUMO.
 //! - [`dataset`]: the training-data log (frames of the expert's drives) and reading it.
-//! - [`plot`]: a PNG per route: the map, the route, the driven path, the infractions.
+//! - [`draw`]: pictures for people, drawn and encoded with kept crates: a PNG per
+//!   route (the map, the route, the driven path, the infractions), the top-down view,
+//!   recordings of a drive (camera, BEV, top-down PNGs and a GIF), loss curves, PNG
+//!   encoding.
 //! - [`agent`]: the `Agent` trait, the privileged expert, neural agents.
 //! - [`train`]: training samples from the logs (sensors re-rendered, augmented).
 //! - [`sim`]: one episode, tick by tick: SUMO, world snapshot, agent, vehicle model,
 //!   criteria; episode observers; the scripted-event runner (events' commands as TraCI
 //!   calls).
 //! - [`eval`]: the batch runner (jobs, resume, shards) and scenario regression.
-//! - [`record`]: recordings of a run for people (camera, BEV, top-down PNGs and a GIF).
 //! - [`bench`](mod@bench): measured speed beside the alternatives (`tat-sumo bench`).
 //! - [`cli`]: clap commands turning arguments into validated configs.
 //!
@@ -63,13 +65,12 @@ pub mod bench;
 pub mod cli;
 pub mod control;
 pub mod dataset;
+pub mod draw;
 pub mod eval;
 pub mod geom;
 pub mod model;
 pub mod net;
-pub mod plot;
 pub mod provision;
-pub mod record;
 pub mod scenario;
 pub mod score;
 pub mod sensors;

@@ -2,9 +2,9 @@
 
 use super::net::resolve_net;
 use crate::agent::{AgentKind, AgentSpec};
+use crate::draw::{RecordConfig, Recording};
 use crate::eval::batch::{merge_runs, run_batch, run_batch_observed, BatchConfig, Shard};
 use crate::net::{Net, NetInfo};
-use crate::record::{RecordConfig, Recorder};
 use crate::scenario::{Coords, RouteFile};
 use crate::sensors::{SceneConfig, Sensing, SensorRig};
 use crate::sim::TrafficConfig;
@@ -215,7 +215,7 @@ fn report_route(
             )
         })
         .collect();
-    let opts = crate::plot::PlotOptions {
+    let opts = crate::draw::RouteMapOptions {
         title: Some(format!(
             "{} DS {:.1} RC {:.1}",
             rec.route_id, rec.scores.score_composed.0, rec.scores.score_route.0
@@ -223,7 +223,7 @@ fn report_route(
         ..Default::default()
     };
     let path = out.join(format!("route_{}.png", plan.id));
-    if let Err(e) = crate::plot::render_route_png(net, plan, &ep.driven, &marks, &path, &opts) {
+    if let Err(e) = crate::draw::render_route_png(net, plan, &ep.driven, &marks, &path, &opts) {
         tracing::warn!(error = %e, "could not write {}", path.display());
     }
 }
@@ -302,7 +302,7 @@ pub fn run(args: RunArgs) -> anyhow::Result<ExitCode> {
     let make_observer = |_: usize, _: &crate::scenario::RouteSpec| -> Box<dyn TickObserver> {
         match (&args.record, &cfg.episode.sensing) {
             (Some(dir), Some(sensing)) => Box::new(
-                Recorder::new(dir, sensing.clone(), record_cfg.clone())
+                Recording::new(dir, sensing.clone(), record_cfg.clone())
                     .with_error_sink(record_errors.clone()),
             ),
             _ => Box::new(NoObserver),
