@@ -182,3 +182,64 @@ fn results_of_different_runs_are_never_mixed_or_overwritten() {
     assert_eq!(p.agent, "expert");
     assert_eq!(records(&a), 1);
 }
+
+/// Values that used to be taken silently (`--jobs 0` ran one job, a GIF of height 0,
+/// NaN events per km, `--every 0`) are refused by the parser, naming the flag.
+#[test]
+fn nonsense_flag_values_are_refused() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("o");
+    let (routes, out) = (
+        root().join("routes/town05_short.xml").display().to_string(),
+        out.display().to_string(),
+    );
+    for (args, flag) in [
+        (
+            vec!["eval", "--routes", &routes, "--out", &out, "--jobs", "0"],
+            "--jobs",
+        ),
+        (vec!["regress", "tests/scenarios", "--jobs", "0"], "--jobs"),
+        (
+            vec!["collect", "--routes", &routes, "--out", &out, "--jobs", "0"],
+            "--jobs",
+        ),
+        (
+            vec!["run", "--record", &out, "--record-gif-height", "0"],
+            "--record-gif-height",
+        ),
+        (
+            vec!["run", "--record", &out, "--record-every", "0"],
+            "--record-every",
+        ),
+        (
+            vec![
+                "eval",
+                "--routes",
+                &routes,
+                "--out",
+                &out,
+                "--events-per-km",
+                "nan",
+            ],
+            "--events-per-km",
+        ),
+        (
+            vec!["routes", "events", "--routes", &routes, "--per-km", "nan"],
+            "--per-km",
+        ),
+        (
+            vec!["routes", "events", "--routes", &routes, "--per-km=-1"],
+            "--per-km",
+        ),
+        (vec!["dataset", "verify", &out, "--every", "0"], "--every"),
+    ] {
+        let o = tat_sumo(&args, &root());
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
+        assert!(
+            err.contains(flag) && err.contains("invalid value"),
+            "{args:?}: {err}"
+        );
+    }
+    assert!(!dir.path().join("o").exists(), "nothing ran");
+}

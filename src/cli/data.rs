@@ -28,7 +28,7 @@ pub struct CollectArgs {
     #[arg(long)]
     pub out: PathBuf,
     /// SUMO instances in parallel.
-    #[arg(long, default_value_t = 1)]
+    #[arg(long, default_value_t = 1, value_parser = super::at_least_one)]
     pub jobs: usize,
     /// Continue a stopped collection: routes already logged are skipped.
     #[arg(long)]
@@ -58,7 +58,7 @@ pub enum DatasetCommand {
     /// Re-render every K-th frame and compare with the logged digests.
     Verify {
         dir: PathBuf,
-        #[arg(long, default_value_t = 1)]
+        #[arg(long, default_value_t = 1, value_parser = super::at_least_one)]
         every: usize,
     },
     /// Frames, towns, commands, speeds.

@@ -64,7 +64,7 @@ pub struct DriveArgs {
     /// Scripted events (pedestrian stepping out, red-light runner, hard-braking leader,
     /// oncoming traffic on an unprotected left) placed per km on routes whose file pins
     /// none; 0 for none.
-    #[arg(long, default_value_t = 4.0)]
+    #[arg(long, default_value_t = 4.0, value_parser = super::finite_non_negative)]
     pub events_per_km: f64,
 }
 
@@ -90,10 +90,10 @@ pub struct RunArgs {
     #[arg(long, value_name = "DIR")]
     pub record: Option<PathBuf>,
     /// Record every this many ticks (1 = every 0.05 s).
-    #[arg(long, default_value_t = 1, value_name = "TICKS")]
+    #[arg(long, default_value_t = 1, value_name = "TICKS", value_parser = clap::value_parser!(u64).range(1..))]
     pub record_every: u64,
     /// Height of the recording's GIF, pixels (camera | BEV | top-down side by side).
-    #[arg(long, default_value_t = 256, value_name = "PX")]
+    #[arg(long, default_value_t = 256, value_name = "PX", value_parser = clap::value_parser!(u32).range(1..=4096))]
     pub record_gif_height: u32,
     #[command(flatten)]
     pub agent: AgentArgs,
@@ -110,7 +110,7 @@ pub struct EvalArgs {
     #[arg(long)]
     pub net: Option<String>,
     /// SUMO instances in parallel.
-    #[arg(long, default_value_t = 1)]
+    #[arg(long, default_value_t = 1, value_parser = super::at_least_one)]
     pub jobs: usize,
     /// Continue a stopped run: routes already in OUT/results.json are skipped (refused
     /// when OUT was made from other inputs: route file, net, agent, model, seed,
@@ -394,7 +394,7 @@ pub struct RegressArgs {
     #[arg(long)]
     pub no_creep: bool,
     /// Scenarios in parallel.
-    #[arg(long, default_value_t = 1)]
+    #[arg(long, default_value_t = 1, value_parser = super::at_least_one)]
     pub jobs: usize,
     /// Write JUnit XML here.
     #[arg(long)]

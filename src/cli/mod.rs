@@ -45,6 +45,22 @@ pub enum Command {
     Bench(bench::BenchArgs),
 }
 
+/// A count that must be at least 1 (`--jobs`, `--every`, ...).
+pub(crate) fn at_least_one(s: &str) -> Result<usize, String> {
+    match s.parse::<usize>() {
+        Ok(n) if n >= 1 => Ok(n),
+        _ => Err("expected a whole number of at least 1".into()),
+    }
+}
+
+/// A rate or share that must be a finite number of at least 0 (`--events-per-km`).
+pub(crate) fn finite_non_negative(s: &str) -> Result<f64, String> {
+    match s.parse::<f64>() {
+        Ok(x) if x.is_finite() && x >= 0.0 => Ok(x),
+        _ => Err("expected a finite number of at least 0".into()),
+    }
+}
+
 /// Run one parsed command line.
 pub fn run(cli: Cli) -> anyhow::Result<ExitCode> {
     match cli.command {

@@ -61,7 +61,7 @@ pub enum RoutesCommand {
         #[arg(long, default_value_t = 0)]
         seed: u64,
         /// Events per km.
-        #[arg(long, default_value_t = 4.0)]
+        #[arg(long, default_value_t = 4.0, value_parser = super::finite_non_negative)]
         per_km: f64,
         /// Write a `<scenarios>` file here.
         #[arg(long)]
