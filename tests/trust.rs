@@ -243,3 +243,42 @@ fn nonsense_flag_values_are_refused() {
     }
     assert!(!dir.path().join("o").exists(), "nothing ran");
 }
+
+/// A model whose rig.json renders other sizes than its config.json takes is refused
+/// when it loads (before: it loaded, failed every tick with a warning, and the route
+/// was scored "blocked", DS 0).
+#[test]
+fn a_model_whose_rig_does_not_match_its_config_is_refused() {
+    let dir = tempfile::tempdir().unwrap();
+    let model = dir.path().join("model");
+    std::fs::create_dir(&model).unwrap();
+    for f in ["config.json", "model.safetensors"] {
+        std::fs::copy(root().join("models/tat-ct").join(f), model.join(f)).unwrap();
+    }
+    let rig = std::fs::read_to_string(root().join("models/tat-ct/rig.json")).unwrap();
+    let mut rig: serde_json::Value = serde_json::from_str(&rig).unwrap();
+    rig["camera"]["width"] = 256.into();
+    std::fs::write(model.join("rig.json"), rig.to_string()).unwrap();
+    let out = dir.path().join("out");
+    let o = tat_sumo(
+        &[
+            "run",
+            "--agent",
+            "tat-ct",
+            "--model",
+            model.to_str().unwrap(),
+            "--out",
+            out.to_str().unwrap(),
+        ],
+        &root(),
+    );
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert!(
+        err.contains(
+            "rig.json: a 256×128 camera, but the model's config.json expects 128×128 images"
+        ),
+        "{err}"
+    );
+    assert!(!out.join("results.json").exists());
+}

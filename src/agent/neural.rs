@@ -32,6 +32,12 @@ pub enum LoadError {
         dir: String,
         source: Box<crate::model::ModelError>,
     },
+    #[error("{path}: {found}, but the model's config.json expects {expected}")]
+    RigMismatch {
+        path: String,
+        found: String,
+        expected: String,
+    },
     #[error("{path}: the sensor rig the model was trained with")]
     Rig {
         path: String,
@@ -121,6 +127,27 @@ fn obstacle_in_box(bev: &crate::sensors::Bev, cfg: &crate::sensors::BevConfig, c
     })
 }
 
+/// Whether the rig renders what the model takes: the camera at its image size, the
+/// BEV at its LiDAR size (when it uses LiDAR). `Err((found, expected))` otherwise — a
+/// model fed other shapes would fail every tick and be scored "blocked".
+fn check_rig(rig: &SensorRig, cfg: &crate::model::ModelConfig) -> Result<(), (String, String)> {
+    let (w, h) = (rig.camera.width as usize, rig.camera.height as usize);
+    if (w, h) != (cfg.image.width, cfg.image.height) {
+        return Err((
+            format!("a {w}×{h} camera"),
+            format!("{}×{} images", cfg.image.width, cfg.image.height),
+        ));
+    }
+    let (rows, cols) = rig.bev.shape();
+    if cfg.uses_lidar() && (rows, cols) != (cfg.lidar.height, cfg.lidar.width) {
+        return Err((
+            format!("a {rows}×{cols} BEV"),
+            format!("{}×{} LiDAR inputs", cfg.lidar.height, cfg.lidar.width),
+        ));
+    }
+    Ok(())
+}
+
 /// A trained model driving the ego.
 pub struct NeuralAgent {
     name: String,
@@ -159,6 +186,11 @@ impl NeuralAgent {
                 })
             }
         };
+        check_rig(&rig, model.config()).map_err(|(found, expected)| LoadError::RigMismatch {
+            path: rig_path.display().to_string(),
+            found,
+            expected,
+        })?;
         Ok(NeuralAgent {
             name: kind.name().to_string(),
             model,
