@@ -230,6 +230,56 @@ fn collected_frames_render_to_the_logged_bytes() {
     );
     assert_eq!(Dataset::open(&out).unwrap().index, ds.index);
 
+    // A deleted frames file is collected again by --resume, to the same frames
+    // (before: the route stayed done with 0 frames for good).
+    let kept = std::fs::read(&file0).unwrap();
+    std::fs::remove_file(&file0).unwrap();
+    let again = tat_sumo()
+        .args([
+            "collect",
+            "--resume",
+            "--vehicles",
+            "20",
+            "--pedestrians",
+            "10",
+            "--out",
+        ])
+        .arg(&out)
+        .arg("--routes")
+        .arg(&routes)
+        .output()
+        .unwrap();
+    assert!(
+        again.status.success(),
+        "{}",
+        String::from_utf8_lossy(&again.stderr)
+    );
+    assert_eq!(Dataset::open(&out).unwrap().index, ds.index);
+    assert_eq!(
+        read_frames(&file0).unwrap(),
+        read_frames_bytes(&kept),
+        "the same frames again"
+    );
+
+    // A frames file with fewer frames than index.json promises: stats says so.
+    let mut enc = flate2::write::GzEncoder::new(Vec::new(), flate2::Compression::default());
+    let first_line = {
+        let mut text = String::new();
+        std::io::Read::read_to_string(&mut flate2::read::GzDecoder::new(&kept[..]), &mut text)
+            .unwrap();
+        text.lines().next().unwrap().to_string() + "\n"
+    };
+    std::io::Write::write_all(&mut enc, first_line.as_bytes()).unwrap();
+    std::fs::write(&file0, enc.finish().unwrap()).unwrap();
+    let s = tat_sumo()
+        .args(["dataset", "stats"])
+        .arg(&out)
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&s.stderr);
+    assert_eq!(s.status.code(), Some(2), "{err}");
+    assert!(err.contains("1 frames, but index.json promises"), "{err}");
+
     // A damaged frames file is an error naming the file and line.
     let bad = tmp.path().join("bad.jsonl.gz");
     let mut enc = flate2::write::GzEncoder::new(Vec::new(), flate2::Compression::default());
@@ -237,6 +287,14 @@ fn collected_frames_render_to_the_logged_bytes() {
     std::fs::write(&bad, enc.finish().unwrap()).unwrap();
     let e = read_frames(&bad).unwrap_err().to_string();
     assert!(e.contains("bad.jsonl.gz:1"), "{e}");
+}
+
+/// The frames of a gzipped frames file held in memory.
+fn read_frames_bytes(gz: &[u8]) -> Vec<tat_sumo::dataset::Frame> {
+    let dir = tempfile::tempdir().unwrap();
+    let p = dir.path().join("f.jsonl.gz");
+    std::fs::write(&p, gz).unwrap();
+    read_frames(&p).unwrap()
 }
 
 #[test]

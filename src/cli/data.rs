@@ -136,6 +136,9 @@ pub fn collect(args: CollectArgs) -> anyhow::Result<ExitCode> {
         );
         cfg.jobs = args.jobs.max(1);
         cfg.resume = args.resume;
+        if args.resume {
+            forget_routes_without_frames(&cfg.out_dir, &routes, &frames_dir)?;
+        }
         // A collection without --resume makes the dataset anew.
         cfg.force = !args.resume;
         cfg.events.pinned = crate::scenario::events::read_scenarios(routes_path)?;
@@ -207,6 +210,39 @@ pub fn collect(args: CollectArgs) -> anyhow::Result<ExitCode> {
         bail!("{} frame logs failed; the first: {e}", errors.len());
     }
     Ok(ExitCode::SUCCESS)
+}
+
+/// Before a resumed collection: the routes of `run_dir/results.json` whose frames
+/// file is gone (deleted, or never written) are taken out of it, so they are driven
+/// and logged again instead of counting as done with 0 frames.
+fn forget_routes_without_frames(
+    run_dir: &Path,
+    routes: &crate::scenario::RouteFile,
+    frames_dir: &Path,
+) -> anyhow::Result<()> {
+    let path = run_dir.join("results.json");
+    if !path.exists() {
+        return Ok(());
+    }
+    let mut results = crate::score::Results::read(&path)?;
+    let before = results.records.len();
+    results.records.retain(|rec| {
+        routes.routes.get(rec.index).is_some_and(|spec| {
+            frames_dir
+                .join(format!("{}.jsonl.gz", file_name(&spec.id)))
+                .exists()
+        })
+    });
+    if results.records.len() != before {
+        eprintln!(
+            "  {} routes of {} have no frames file: they are collected again",
+            before - results.records.len(),
+            path.display()
+        );
+        results.refresh();
+        results.write(&path)?;
+    }
+    Ok(())
 }
 
 pub fn dataset(args: DatasetArgs) -> anyhow::Result<ExitCode> {

@@ -107,6 +107,12 @@ pub enum DatasetError {
     },
     #[error("{path}: format {found:?}, expected {FORMAT:?}")]
     Format { path: String, found: String },
+    #[error("{path}: {found} frames, but index.json promises {promised} (collect the route again with `collect --resume`)")]
+    FrameCount {
+        path: String,
+        found: usize,
+        promised: usize,
+    },
     #[error("frame {frame}: the dataset has {frames} frames (0..{frames})")]
     NoFrame { frame: usize, frames: usize },
     #[error(transparent)]
@@ -305,9 +311,24 @@ impl Dataset {
         self.len() == 0
     }
 
-    /// The frames of route entry `i`.
+    /// The frames of route entry `i`: as many as the index promises, or an error
+    /// naming the file (a truncated or replaced file must not train or count
+    /// silently).
     pub fn route_frames(&self, i: usize) -> Result<Vec<Frame>, DatasetError> {
-        read_frames(&self.dir.join(&self.index.routes[i].file))
+        let entry = &self.index.routes[i];
+        let path = self.dir.join(&entry.file);
+        if entry.frames == 0 && !path.exists() {
+            return Ok(Vec::new());
+        }
+        let frames = read_frames(&path)?;
+        if frames.len() != entry.frames {
+            return Err(DatasetError::FrameCount {
+                path: path.display().to_string(),
+                found: frames.len(),
+                promised: entry.frames,
+            });
+        }
+        Ok(frames)
     }
 
     /// Frame `k` counting through the routes in index order, with its route entry.
