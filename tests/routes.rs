@@ -399,7 +399,13 @@ fn bench_traci_json_shape() {
     let methods: Vec<&str> = rows.iter().map(|r| r["method"].as_str().unwrap()).collect();
     assert_eq!(
         methods,
-        ["sumo-alone", "tat-sumo", "python-traci", "libsumo"]
+        [
+            "sumo-alone",
+            "traci-floor",
+            "tat-sumo",
+            "python-traci",
+            "libsumo"
+        ]
     );
     for r in rows {
         assert_eq!(r["vehicles"], 20);

@@ -73,14 +73,18 @@ impl TraciBenchConfig {
 #[serde(rename_all = "kebab-case")]
 pub enum Method {
     SumoAlone,
+    /// This client sending nothing but `simulationStep` (no ego, no subscriptions):
+    /// the floor any TCP client stands on.
+    TraciFloor,
     TatSumo,
     PythonTraci,
     Libsumo,
 }
 
 impl Method {
-    pub const ALL: [Method; 4] = [
+    pub const ALL: [Method; 5] = [
         Method::SumoAlone,
+        Method::TraciFloor,
         Method::TatSumo,
         Method::PythonTraci,
         Method::Libsumo,
@@ -89,6 +93,7 @@ impl Method {
     pub fn name(self) -> &'static str {
         match self {
             Method::SumoAlone => "sumo-alone",
+            Method::TraciFloor => "traci-floor",
             Method::TatSumo => "tat-sumo",
             Method::PythonTraci => "python-traci",
             Method::Libsumo => "libsumo",
@@ -159,7 +164,7 @@ pub async fn run(
     let methods: Vec<Method> = Method::ALL
         .into_iter()
         .filter(|m| {
-            matches!(m, Method::SumoAlone | Method::TatSumo)
+            matches!(m, Method::SumoAlone | Method::TraciFloor | Method::TatSumo)
                 || (python.is_some() && script.is_file())
         })
         .collect();
@@ -175,6 +180,7 @@ pub async fn run(
                 let m = methods[m_i];
                 let sps = match m {
                     Method::SumoAlone => sumo_alone(&sumo, cfg, w)?,
+                    Method::TraciFloor => traci_floor(&sumo, cfg, w).await?,
                     Method::TatSumo => {
                         let (sps, obs) = tat_sumo(&sumo, cfg, w).await?;
                         observed[w_i] = obs;
@@ -327,6 +333,30 @@ fn sumo_alone(sumo: &SumoInstall, cfg: &TraciBenchConfig, w: &Workload) -> Resul
         .and_then(|v| v.trim().parse().ok())
         .ok_or_else(|| err(format!("no 'Real time factor' in sumo's output:\n{text}")))?;
     Ok(cfg.steps as f64 / (sim_s / rtf))
+}
+
+/// The SUMO of the other methods under this client, stepped with nothing else asked
+/// of it: one `simulationStep` per message, no ego, no subscriptions.
+async fn traci_floor(
+    sumo: &SumoInstall,
+    cfg: &TraciBenchConfig,
+    w: &Workload,
+) -> Result<f64, BenchError> {
+    let mut sc = SumoConfig::new(&cfg.net);
+    sc.routes.push(w.routes.clone());
+    sc.seed = cfg.seed;
+    sc.extra_args = COMMON_ARGS.iter().map(|s| s.to_string()).collect();
+    sc.install = Some(sumo.clone());
+    let (_proc, mut c) = Sumo::start(&sc).await?;
+    // The same first step as the ego methods take before their clock starts.
+    c.step().await?;
+    let t0 = Instant::now();
+    for _ in 0..cfg.steps {
+        c.step().await?;
+    }
+    let secs = t0.elapsed().as_secs_f64();
+    let _ = c.close().await;
+    Ok(cfg.steps as f64 / secs)
 }
 
 /// This client: one message per tick.

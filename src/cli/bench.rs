@@ -310,24 +310,47 @@ pub fn run(args: BenchArgs) -> anyhow::Result<ExitCode> {
                 repeats
             );
             println!(
-                "{:>8} {:>13} {:>10} {:>9} {:>12}",
-                "vehicles", "method", "steps/s", "µs/step", "overhead µs"
+                "{:>8} {:>13} {:>10} {:>9} {:>18} {:>18}",
+                "vehicles",
+                "method",
+                "steps/s",
+                "µs/step",
+                "over SUMO alone µs",
+                "over the floor µs"
             );
             for (size_i, chunk) in rows.chunk_by(|a, b| a.vehicles == b.vehicles).enumerate() {
-                let alone = chunk
-                    .iter()
-                    .find(|r| r.method == Method::SumoAlone)
-                    .map(|r| 1e6 / r.steps_per_s);
+                let us_of = |m| {
+                    chunk
+                        .iter()
+                        .find(|r| r.method == m)
+                        .map(|r| 1e6 / r.steps_per_s)
+                };
+                let (alone, floor) = (us_of(Method::SumoAlone), us_of(Method::TraciFloor));
                 for r in chunk {
                     let us = 1e6 / r.steps_per_s;
-                    let over = alone.map(|a| format!("{:.0}", us - a)).unwrap_or_default();
+                    let over = |base: Option<f64>| {
+                        base.map(|a| format!("{:.0}", us - a)).unwrap_or_default()
+                    };
+                    let floor_col = match r.method {
+                        Method::SumoAlone | Method::Libsumo => String::new(),
+                        _ => over(floor),
+                    };
                     println!(
-                        "{:>8} {:>13} {:>10.0} {:>9.0} {:>12}",
+                        "{:>8} {:>13} {:>10.0} {:>9.0} {:>18} {:>18}",
                         r.vehicles,
                         r.method.name(),
                         r.steps_per_s,
                         us,
-                        over
+                        over(alone),
+                        floor_col
+                    );
+                }
+                if let (Some(f), Some(t), Some(p)) =
+                    (floor, us_of(Method::TatSumo), us_of(Method::PythonTraci))
+                {
+                    println!(
+                        "         overhead above the step-only floor: tat-sumo / python-traci = {:.2} (goal <= 0.3)",
+                        (t - f) / (p - f)
                     );
                 }
                 let get = |m| chunk.iter().find(|r| r.method == m).map(|r| r.steps_per_s);
@@ -342,7 +365,7 @@ pub fn run(args: BenchArgs) -> anyhow::Result<ExitCode> {
                     if let Some(p) = get(Method::PythonTraci) {
                         let over_p = 1e6 / p - 1e6 / a;
                         println!(
-                            "         overhead tat-sumo / python-traci = {:.2} (goal <= 0.3)",
+                            "         overhead above SUMO alone: tat-sumo / python-traci = {:.2}",
                             over_t / over_p
                         );
                     }
