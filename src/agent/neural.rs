@@ -168,11 +168,13 @@ impl NeuralAgent {
     /// `run_every` ticks.
     pub fn load(kind: AgentKind, dir: &Path, run_every: u64) -> Result<NeuralAgent, LoadError> {
         let device = Device::Cpu;
-        let (model, _vars) =
-            crate::model::load(dir, &device).map_err(|source| LoadError::Model {
-                dir: dir.display().to_string(),
-                source: Box::new(source),
-            })?;
+        let model_err = |source| LoadError::Model {
+            dir: dir.display().to_string(),
+            source: Box::new(source),
+        };
+        let (mut model, _vars) = crate::model::load(dir, &device).map_err(model_err)?;
+        // The agent only infers: its batch norms go into the convolutions.
+        model.fold_batch_norms().map_err(model_err)?;
         let rig_path = dir.join(RIG_FILE);
         let rig = match std::fs::read_to_string(&rig_path) {
             Ok(text) => serde_json::from_str(&text).map_err(|e| LoadError::Rig {

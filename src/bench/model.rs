@@ -2,7 +2,9 @@
 //! PyTorch running the same architecture (`benches/model_bench.py`, read from the
 //! model config JSON written here), for each preset and decoder:
 //!
-//! - forward latency: batch 1, evaluation mode, milliseconds;
+//! - forward latency: batch 1, evaluation mode, milliseconds — candle's with the batch
+//!   norms folded into the convolutions, as a neural agent runs it (PyTorch's eval
+//!   mode does not fold);
 //! - training throughput: samples per second of one step (forward, the training
 //!   loss of `tat-sumo train`, backward, AdamW) at batch 16 on random inputs of the
 //!   model's sizes.
@@ -154,6 +156,8 @@ struct CandleModel {
     cfg: ModelConfig,
     params: usize,
     model: DrivingModel,
+    /// The same weights with the batch norms folded, as a neural agent runs them.
+    inference: DrivingModel,
     opt: AdamW,
     one: [Tensor; 4],
     batch: [Tensor; 4],
@@ -179,9 +183,12 @@ impl CandleModel {
                 ..ParamsAdamW::default()
             },
         )?;
+        let mut inference = model.clone();
+        inference.fold_batch_norms()?;
         Ok(Self {
             cfg: cfg.clone(),
             params,
+            inference,
             model,
             opt,
             one: inputs(cfg, 1, &dev)?,
@@ -193,7 +200,7 @@ impl CandleModel {
         let [image, lidar, target, _] = &self.one;
         let t0 = Instant::now();
         let w = self
-            .model
+            .inference
             .waypoints(image, Some(lidar), target, Mode::Eval)?;
         // Results are computed eagerly; reading one value makes sure of it.
         w.flatten_all()?.get(0)?.to_scalar::<f32>()?;

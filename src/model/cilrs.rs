@@ -50,6 +50,11 @@ pub struct Cilrs {
 }
 
 impl Cilrs {
+    /// Fold the encoder's batch norms into its convolutions (inference only).
+    pub(crate) fn fold_batch_norms(&mut self) -> Result<()> {
+        self.encoder.fold_batch_norms()
+    }
+
     /// `vb` is the model root.
     pub(crate) fn new(cfg: &ModelConfig, vb: VarBuilder) -> Result<Self> {
         let c = &cfg.decoder.cilrs;

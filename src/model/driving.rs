@@ -221,6 +221,20 @@ impl DrivingModel {
         &self.config
     }
 
+    /// Fold every batch norm into the convolution before it, for inference: eval-mode
+    /// forwards then skip the batch norms' passes and give the same outputs up to
+    /// float rounding (a test holds waypoints to 1e-4 m). Train-mode forwards still
+    /// run the batch norms, but the folded copies would then be stale: fold only a
+    /// model that is done training (the neural agents do, at load).
+    pub fn fold_batch_norms(&mut self) -> Result<(), ModelError> {
+        match &mut self.net {
+            Net::Transfuser { backbone, .. } => backbone.fold_batch_norms()?,
+            Net::Image { trunk, .. } => trunk.fold_batch_norms()?,
+            Net::Cilrs(c) => c.fold_batch_norms()?,
+        }
+        Ok(())
+    }
+
     /// Restarts the dropout masks' random stream (training runs seed it once).
     pub fn set_dropout_seed(&self, seed: u64) {
         // A poisoned lock only means another thread panicked mid-draw; the state is

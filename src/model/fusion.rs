@@ -213,6 +213,12 @@ impl TransfuserBackbone {
         })
     }
 
+    /// Fold both trunks' batch norms into their convolutions (inference only).
+    pub(crate) fn fold_batch_norms(&mut self) -> Result<()> {
+        self.image.fold_batch_norms()?;
+        self.lidar.fold_batch_norms()
+    }
+
     /// Final image and LiDAR maps `[B, 8w, H/32, W/32]` from a normalised image and
     /// a BEV.
     pub(crate) fn forward(

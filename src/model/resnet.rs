@@ -75,8 +75,7 @@ impl BatchNorm {
     fn forward(&self, xs: &Tensor, train: bool, relu: bool) -> Result<Tensor> {
         if !train {
             // y = x·γ/√(var + ε) + (β − mean·γ/√(var + ε)), per channel.
-            let scale = (&self.weight / (self.running_var.as_tensor() + NORM_EPS)?.sqrt()?)?;
-            let shift = (&self.bias - (self.running_mean.as_tensor() * &scale)?)?;
+            let (scale, shift) = self.scale_shift()?;
             let c = scale.dim(0)?;
             let ys = xs
                 .broadcast_mul(&scale.reshape((1, c, 1, 1))?)?
@@ -112,6 +111,15 @@ impl BatchNorm {
     }
 }
 
+impl BatchNorm {
+    /// Eval mode's per-channel scale `γ/√(var + ε)` and shift `β − mean·scale`.
+    fn scale_shift(&self) -> Result<(Tensor, Tensor)> {
+        let scale = (&self.weight / (self.running_var.as_tensor() + NORM_EPS)?.sqrt()?)?;
+        let shift = (&self.bias - (self.running_mean.as_tensor() * &scale)?)?;
+        Ok((scale, shift))
+    }
+}
+
 fn batch_norm(c: usize, vb: VarBuilder) -> Result<BatchNorm> {
     let running_mean = vb.get_with_hints(c, "running_mean", Init::Const(0.0))?;
     let running_var = vb.get_with_hints(c, "running_var", Init::Const(1.0))?;
@@ -123,21 +131,65 @@ fn batch_norm(c: usize, vb: VarBuilder) -> Result<BatchNorm> {
     })
 }
 
+/// A convolution and the batch norm after it. For inference the batch norm can be
+/// folded into the convolution ([`ConvBn::fold`]): `W' = W·scale` per output channel
+/// and a bias `shift`, run as one op with the ReLU fused — the eval-mode batch norm's
+/// three passes over each feature map (scale, shift, ReLU) go away.
+#[derive(Clone, Debug)]
+struct ConvBn {
+    conv: Conv,
+    bn: BatchNorm,
+    /// The folded kernel and bias, once [`fold`](Self::fold) was called.
+    folded: Option<(Tensor, Tensor)>,
+}
+
+impl ConvBn {
+    fn new(conv: Conv, bn: BatchNorm) -> Self {
+        ConvBn {
+            conv,
+            bn,
+            folded: None,
+        }
+    }
+
+    fn forward(&self, xs: &Tensor, train: bool, relu: bool) -> Result<Tensor> {
+        match &self.folded {
+            Some((w, b)) if !train => {
+                kernels::conv2d_bias_act(xs, w, b, self.conv.padding, self.conv.stride, relu)
+            }
+            _ => self.bn.forward(&self.conv.forward(xs)?, train, relu),
+        }
+    }
+
+    /// Fold the batch norm's current statistics into the convolution for eval-mode
+    /// forwards. Training afterwards would leave the folded copy stale: fold only a
+    /// model that is done training.
+    fn fold(&mut self) -> Result<()> {
+        let (scale, shift) = self.bn.scale_shift()?;
+        let c = scale.dim(0)?;
+        let w = self
+            .conv
+            .weight
+            .broadcast_mul(&scale.reshape((c, 1, 1, 1))?)?
+            .contiguous()?;
+        self.folded = Some((w, shift.contiguous()?));
+        Ok(())
+    }
+}
+
 /// torchvision's `BasicBlock`: two 3×3 convolutions with a shortcut.
 #[derive(Clone, Debug)]
 struct BasicBlock {
-    conv1: Conv,
-    bn1: BatchNorm,
-    conv2: Conv,
-    bn2: BatchNorm,
-    downsample: Option<(Conv, BatchNorm)>,
+    conv1: ConvBn,
+    conv2: ConvBn,
+    downsample: Option<ConvBn>,
 }
 
 impl BasicBlock {
     fn new(c_in: usize, c_out: usize, stride: usize, vb: VarBuilder) -> Result<Self> {
         let downsample = if stride != 1 || c_in != c_out {
             let vb = vb.pp("downsample");
-            Some((
+            Some(ConvBn::new(
                 conv(c_in, c_out, 1, stride, 0, vb.pp(0))?,
                 batch_norm(c_out, vb.pp(1))?,
             ))
@@ -145,22 +197,35 @@ impl BasicBlock {
             None
         };
         Ok(Self {
-            conv1: conv(c_in, c_out, 3, stride, 1, vb.pp("conv1"))?,
-            bn1: batch_norm(c_out, vb.pp("bn1"))?,
-            conv2: conv(c_out, c_out, 3, 1, 1, vb.pp("conv2"))?,
-            bn2: batch_norm(c_out, vb.pp("bn2"))?,
+            conv1: ConvBn::new(
+                conv(c_in, c_out, 3, stride, 1, vb.pp("conv1"))?,
+                batch_norm(c_out, vb.pp("bn1"))?,
+            ),
+            conv2: ConvBn::new(
+                conv(c_out, c_out, 3, 1, 1, vb.pp("conv2"))?,
+                batch_norm(c_out, vb.pp("bn2"))?,
+            ),
             downsample,
         })
     }
 
     fn forward_t(&self, xs: &Tensor, train: bool) -> Result<Tensor> {
-        let ys = self.bn1.forward(&self.conv1.forward(xs)?, train, true)?;
-        let ys = self.bn2.forward(&self.conv2.forward(&ys)?, train, false)?;
+        let ys = self.conv1.forward(xs, train, true)?;
+        let ys = self.conv2.forward(&ys, train, false)?;
         let shortcut = match &self.downsample {
-            Some((c, bn)) => bn.forward(&c.forward(xs)?, train, false)?,
+            Some(d) => d.forward(xs, train, false)?,
             None => xs.clone(),
         };
         kernels::add_relu(&ys, &shortcut)
+    }
+
+    fn fold(&mut self) -> Result<()> {
+        self.conv1.fold()?;
+        self.conv2.fold()?;
+        if let Some(d) = &mut self.downsample {
+            d.fold()?;
+        }
+        Ok(())
     }
 }
 
@@ -177,8 +242,7 @@ pub(crate) fn blocks_per_stage(depth: usize) -> Option<[usize; 4]> {
 /// caller (the Transfuser backbone) can act between stages.
 #[derive(Clone, Debug)]
 pub struct ResNet {
-    conv1: Conv,
-    bn1: BatchNorm,
+    stem: ConvBn,
     layers: [Vec<BasicBlock>; 4],
 }
 
@@ -209,15 +273,27 @@ impl ResNet {
         };
         let layers = [stage(0)?, stage(1)?, stage(2)?, stage(3)?];
         Ok(Self {
-            conv1: conv(in_channels, base_width, 7, 2, 3, vb.pp("conv1"))?,
-            bn1: batch_norm(base_width, vb.pp("bn1"))?,
+            stem: ConvBn::new(
+                conv(in_channels, base_width, 7, 2, 3, vb.pp("conv1"))?,
+                batch_norm(base_width, vb.pp("bn1"))?,
+            ),
             layers,
         })
     }
 
+    /// Fold every batch norm into its convolution for inference (see [`ConvBn`]):
+    /// eval-mode forwards then give the same maps up to float rounding.
+    pub fn fold_batch_norms(&mut self) -> Result<()> {
+        self.stem.fold()?;
+        for block in self.layers.iter_mut().flatten() {
+            block.fold()?;
+        }
+        Ok(())
+    }
+
     /// conv1, bn1, ReLU, 3×3/2 max-pool: `[B, c_in, H, W]` → `[B, w, H/4, W/4]`.
     pub fn stem(&self, xs: &Tensor, train: bool) -> Result<Tensor> {
-        let xs = self.bn1.forward(&self.conv1.forward(xs)?, train, true)?;
+        let xs = self.stem.forward(xs, train, true)?;
         kernels::max_pool_3x3_s2_p1_nonneg(&xs)
     }
 

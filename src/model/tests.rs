@@ -437,6 +437,40 @@ fn same_seed_same_model_and_save_load_gives_identical_outputs() {
 }
 
 #[test]
+fn folded_batch_norms_give_the_same_outputs() {
+    let dev = Device::Cpu;
+    let mut resnet34 = tiny(DecoderKind::TatCt);
+    resnet34.backbone.kind = super::config::BackboneKind::Resnet34;
+    for (name, cfg) in [
+        ("tat-ct", tiny(DecoderKind::TatCt)),
+        ("gru", tiny(DecoderKind::Gru)),
+        ("tat-cr", resnet34),
+        ("cilrs", tiny(DecoderKind::Cilrs)),
+    ] {
+        let data = batch(&cfg, 2, 9);
+        let (mut model, _) = DrivingModel::init(&cfg, &dev, 11).unwrap();
+        // Training passes first, so that the running statistics are not the initial
+        // 0 and 1 a fold would take for granted.
+        for s in 0..3 {
+            model
+                .forward(&inputs(&batch(&cfg, 2, s)), Mode::Train)
+                .unwrap();
+        }
+        let before = output_tensors(&model.forward(&inputs(&data), Mode::Eval).unwrap());
+        model.fold_batch_norms().unwrap();
+        let after = output_tensors(&model.forward(&inputs(&data), Mode::Eval).unwrap());
+        for (a, b) in before.iter().zip(&after) {
+            let d = max_abs_diff(a, b);
+            println!("{name}: folded vs unfolded max difference {d:e}");
+            assert!(d < 1e-4, "{name}: folding moved an output by {d}");
+        }
+        // Train mode still runs the batch norms themselves.
+        let train = model.forward(&inputs(&data), Mode::Train);
+        assert!(train.is_ok(), "{name}");
+    }
+}
+
+#[test]
 fn f16_weights_load_close_to_the_f32_model() {
     let dev = Device::Cpu;
     let dir = tempfile::tempdir().unwrap();

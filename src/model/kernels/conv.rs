@@ -405,6 +405,113 @@ fn at_least(v: &mut Vec<f32>, len: usize) -> &mut [f32] {
     &mut v[..len]
 }
 
+/// The forward convolution of a batch, `epilogue` applied to each sample's output
+/// `[c_out, oh·ow]` right after its GEMM (while it is still in cache).
+fn forward(g: &Geom, x: &[f32], w: &[f32], epilogue: impl Fn(&mut [f32]) + Sync) -> Vec<f32> {
+    let g = *g;
+    let (k, n) = (g.k(), g.n());
+    let mut y = vec![0f32; g.b * g.y_len()];
+    let par = gemm_par(g.b);
+    let group = g.group();
+    y.par_chunks_mut((group * g.y_len()).max(1))
+        .zip(x.par_chunks((group * g.x_len()).max(1)))
+        .for_each(|(y, x)| {
+            with_buffers(|bufs| {
+                let Buffers {
+                    col, tmp, scratch, ..
+                } = bufs;
+                let gs = x.len() / g.x_len().max(1);
+                let ld = gs * n;
+                let col = at_least(col, k * ld);
+                for s in 0..gs {
+                    let xs = &x[s * g.x_len()..(s + 1) * g.x_len()];
+                    im2col(&g, xs, scratch, col, ld, s * n);
+                }
+                if gs == 1 {
+                    matmul(g.c_out, n, k, y, false, false, w, (k, 1), col, (n, 1), par);
+                    epilogue(y);
+                    return;
+                }
+                // Y [c_out, gs·N] = W · col, then each sample's columns to its place.
+                let tmp = at_least(tmp, g.c_out * ld);
+                matmul(
+                    g.c_out,
+                    ld,
+                    k,
+                    tmp,
+                    false,
+                    false,
+                    w,
+                    (k, 1),
+                    col,
+                    (ld, 1),
+                    par,
+                );
+                for s in 0..gs {
+                    for co in 0..g.c_out {
+                        y[s * g.y_len() + co * n..s * g.y_len() + (co + 1) * n]
+                            .copy_from_slice(&tmp[co * ld + s * n..co * ld + (s + 1) * n]);
+                    }
+                }
+                for ys in y.chunks_mut(g.y_len().max(1)) {
+                    epilogue(ys);
+                }
+            })
+        });
+    y
+}
+
+/// Per output channel: `y += bias[c]`, then ReLU when asked.
+#[multiversion(targets(
+    "x86_64+avx512f+avx512bw+avx512cd+avx512dq+avx512vl+avx2+fma",
+    "x86_64+avx2+fma"
+))]
+fn add_bias_act(y: &mut [f32], bias: &[f32], n: usize, relu: bool) {
+    for (row, &b) in y.chunks_exact_mut(n.max(1)).zip(bias) {
+        if relu {
+            row.iter_mut().for_each(|v| *v = (*v + b).max(0.0));
+        } else {
+            row.iter_mut().for_each(|v| *v += b);
+        }
+    }
+}
+
+/// The forward op of a convolution whose batch norm was folded into it, for
+/// inference: `(x, kernel, bias) → act(conv(x, kernel) + bias)`. No backward pass:
+/// a folded model is not trained.
+struct Conv2dBiasAct {
+    stride: usize,
+    pad: usize,
+    relu: bool,
+}
+
+impl CustomOp3 for Conv2dBiasAct {
+    fn name(&self) -> &'static str {
+        "tat-conv2d-bias-act"
+    }
+
+    fn cpu_fwd(
+        &self,
+        xs: &CpuStorage,
+        xl: &Layout,
+        ks: &CpuStorage,
+        kl: &Layout,
+        bs: &CpuStorage,
+        bl: &Layout,
+    ) -> Result<(CpuStorage, Shape)> {
+        let g = Geom::new(xl, kl, self.stride, self.pad)?;
+        let x = slice(xs, xl, "conv2d")?;
+        let w = slice(ks, kl, "conv2d kernel")?;
+        let bias = slice(bs, bl, "conv2d bias")?;
+        if bias.len() != g.c_out {
+            candle_core::bail!("conv2d: {} biases for {} channels", bias.len(), g.c_out)
+        }
+        let n = g.n();
+        let y = forward(&g, x, w, |ys| add_bias_act(ys, bias, n, self.relu));
+        Ok((CpuStorage::F32(y), Shape::from((g.b, g.c_out, g.oh, g.ow))))
+    }
+}
+
 /// The forward op: `(x, kernel) → y`.
 struct Conv2d {
     stride: usize,
@@ -426,51 +533,7 @@ impl CustomOp2 for Conv2d {
         let g = Geom::new(xl, kl, self.stride, self.pad)?;
         let x = slice(xs, xl, "conv2d")?;
         let w = slice(ks, kl, "conv2d kernel")?;
-        let (k, n) = (g.k(), g.n());
-        let mut y = vec![0f32; g.b * g.y_len()];
-        let par = gemm_par(g.b);
-        let group = g.group();
-        y.par_chunks_mut((group * g.y_len()).max(1))
-            .zip(x.par_chunks((group * g.x_len()).max(1)))
-            .for_each(|(y, x)| {
-                with_buffers(|bufs| {
-                    let Buffers {
-                        col, tmp, scratch, ..
-                    } = bufs;
-                    let gs = x.len() / g.x_len().max(1);
-                    let ld = gs * n;
-                    let col = at_least(col, k * ld);
-                    for s in 0..gs {
-                        let xs = &x[s * g.x_len()..(s + 1) * g.x_len()];
-                        im2col(&g, xs, scratch, col, ld, s * n);
-                    }
-                    if gs == 1 {
-                        matmul(g.c_out, n, k, y, false, false, w, (k, 1), col, (n, 1), par);
-                        return;
-                    }
-                    // Y [c_out, gs·N] = W · col, then each sample's columns to its place.
-                    let tmp = at_least(tmp, g.c_out * ld);
-                    matmul(
-                        g.c_out,
-                        ld,
-                        k,
-                        tmp,
-                        false,
-                        false,
-                        w,
-                        (k, 1),
-                        col,
-                        (ld, 1),
-                        par,
-                    );
-                    for s in 0..gs {
-                        for co in 0..g.c_out {
-                            y[s * g.y_len() + co * n..s * g.y_len() + (co + 1) * n]
-                                .copy_from_slice(&tmp[co * ld + s * n..co * ld + (s + 1) * n]);
-                        }
-                    }
-                })
-            });
+        let y = forward(&g, x, w, |_| {});
         Ok((CpuStorage::F32(y), Shape::from((g.b, g.c_out, g.oh, g.ow))))
     }
 
@@ -657,6 +720,34 @@ pub fn conv2d(x: &Tensor, kernel: &Tensor, padding: usize, stride: usize) -> Res
         Conv2d {
             stride,
             pad: padding,
+        },
+    )
+}
+
+/// `act(conv2d(x, kernel) + bias)` with `bias [c_out]` per output channel and ReLU
+/// when `relu`: a convolution with its batch norm folded in, for inference only.
+pub fn conv2d_bias_act(
+    x: &Tensor,
+    kernel: &Tensor,
+    bias: &Tensor,
+    padding: usize,
+    stride: usize,
+    relu: bool,
+) -> Result<Tensor> {
+    if !ours(x) || !ours(kernel) || !ours(bias) {
+        let c = bias.dim(0)?;
+        let ys = x
+            .conv2d(kernel, padding, stride, 1, 1)?
+            .broadcast_add(&bias.reshape((1, c, 1, 1))?)?;
+        return if relu { ys.relu() } else { Ok(ys) };
+    }
+    x.contiguous()?.apply_op3(
+        &kernel.contiguous()?,
+        &bias.contiguous()?,
+        Conv2dBiasAct {
+            stride,
+            pad: padding,
+            relu,
         },
     )
 }

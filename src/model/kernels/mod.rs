@@ -36,7 +36,7 @@ mod softmax;
 
 pub use adamw::AdamW;
 pub use bias::add_rows;
-pub use conv::conv2d;
+pub use conv::{conv2d, conv2d_bias_act};
 pub use dropout::mul_mask;
 pub use grid::{add_upsampled, block_mean};
 pub use layer_norm::layer_norm;
