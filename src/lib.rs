@@ -10,7 +10,7 @@
 //!
 //! | floor | modules |
 //! | --- | --- |
-//! | 0 | [`units`], [`provision`] |
+//! | 0 | [`units`], [`provision`], [`file_error`] |
 //! | 1 | [`geom`] |
 //! | 2 | [`traci`], [`net`], [`world`] |
 //! | 3 | [`scenario`], [`control`], [`model`] |
@@ -22,7 +22,9 @@
 //! | 9 | [`bench`](mod@bench) |
 //! | 10 | [`cli`] |
 //!
-//! - [`units`]: unit newtypes; [`provision`]: where the project's files and SUMO live.
+//! - [`units`]: unit newtypes; [`provision`]: where the project's files and SUMO live;
+//!   [`file_error`]: the one error type of every file reader (file:line:col, element,
+//!   attribute, what was expected).
 //! - [`geom`]: poses, polylines and frame conversions.
 //! - [`traci`]: the TraCI wire codec, an async connection, domains, subscriptions,
 //!   and the `sumo` launcher.
@@ -61,6 +63,7 @@ pub mod cli;
 pub mod control;
 pub mod dataset;
 pub mod eval;
+pub mod file_error;
 pub mod geom;
 pub mod model;
 pub mod net;

@@ -28,6 +28,7 @@
 
 use super::batch::{run_batch, BatchConfig};
 use crate::agent::Agent;
+use crate::file_error::{self, line_col, FileError, ParseError, Problem};
 use crate::scenario::events::{EventKind, ScenarioSpec};
 use crate::scenario::{Coords, RouteFile};
 use crate::score::{InfractionKind, RouteRecord};
@@ -76,7 +77,8 @@ pub struct TrafficSpec {
 #[derive(Clone, Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct EventSpec {
-    pub kind: String,
+    /// With its place in the file, for the message when it names no kind.
+    pub kind: toml::Spanned<String>,
     pub at_m: f64,
 }
 
@@ -102,18 +104,9 @@ pub struct Expect {
 /// A scenario that cannot be used.
 #[derive(Debug, thiserror::Error)]
 pub enum RegressError {
-    #[error("cannot read {path}")]
-    Io {
-        path: String,
-        source: std::io::Error,
-    },
-    #[error("{path}:{line}:{col}: {msg}")]
-    Invalid {
-        path: String,
-        line: usize,
-        col: usize,
-        msg: String,
-    },
+    /// The scenario file (or the route file it names) cannot be read or is malformed.
+    #[error(transparent)]
+    File(#[from] FileError),
     #[error("{path}: {msg}")]
     Bad { path: String, msg: String },
     #[error("{path}")]
@@ -126,34 +119,32 @@ pub enum RegressError {
 impl Scenario {
     /// Read and check a scenario file.
     pub fn read(path: &Path) -> Result<Scenario, RegressError> {
-        let text = std::fs::read_to_string(path).map_err(|source| RegressError::Io {
-            path: path.display().to_string(),
-            source,
-        })?;
+        let text = file_error::read_to_string(path)?;
+        let at = |offset: usize, problem: Problem| {
+            FileError::from(ParseError::new(path, line_col(&text, offset), problem))
+        };
         let mut s: Scenario = toml::from_str(&text).map_err(|e| {
-            let (line, col) = e.span().map(|r| line_col(&text, r.start)).unwrap_or((1, 1));
-            RegressError::Invalid {
-                path: path.display().to_string(),
-                line,
-                col,
-                msg: e.message().to_string(),
-            }
+            let offset = e.span().map_or(0, |r| r.start);
+            at(offset, Problem::Toml(e.message().to_string()))
         })?;
         s.path = path.to_path_buf();
         for e in &s.events {
-            if EventKind::from_name(&e.kind).is_none() {
-                return Err(RegressError::Bad {
-                    path: path.display().to_string(),
-                    msg: format!(
-                        "[[event]] kind \"{}\": expected one of {}",
-                        e.kind,
+            if EventKind::from_name(e.kind.get_ref()).is_none() {
+                let problem = Problem::Invalid {
+                    expected: format!(
+                        "one of {}",
                         EventKind::ALL
                             .iter()
                             .map(|k| k.name())
                             .collect::<Vec<_>>()
                             .join(", ")
                     ),
-                });
+                    found: e.kind.get_ref().clone(),
+                };
+                let err = ParseError::new(path, line_col(&text, e.kind.span().start), problem)
+                    .in_element("[[event]]")
+                    .at_attribute("kind");
+                return Err(FileError::from(err).into());
             }
         }
         Ok(s)
@@ -220,26 +211,12 @@ impl Scenario {
     }
 }
 
-fn line_col(text: &str, offset: usize) -> (usize, usize) {
-    let before = &text[..offset.min(text.len())];
-    let line = before.matches('\n').count() + 1;
-    let col = before
-        .rsplit('\n')
-        .next()
-        .map(|l| l.chars().count() + 1)
-        .unwrap_or(1);
-    (line, col)
-}
-
 /// Every `*.toml` under the given files and folders, sorted.
 pub fn collect(paths: &[PathBuf]) -> Result<Vec<PathBuf>, RegressError> {
     let mut out = Vec::new();
     for p in paths {
         if p.is_dir() {
-            let rd = std::fs::read_dir(p).map_err(|source| RegressError::Io {
-                path: p.display().to_string(),
-                source,
-            })?;
+            let rd = std::fs::read_dir(p).map_err(|source| FileError::io(p, source))?;
             let mut v: Vec<PathBuf> = rd
                 .flatten()
                 .map(|e| e.path())
@@ -307,7 +284,9 @@ pub fn run_scenario(
     let specs: Vec<ScenarioSpec> = s
         .events
         .iter()
-        .filter_map(|e| EventKind::from_name(&e.kind).map(|k| ScenarioSpec::new(k, e.at_m)))
+        .filter_map(|e| {
+            EventKind::from_name(e.kind.get_ref()).map(|k| ScenarioSpec::new(k, e.at_m))
+        })
         .collect();
     cfg.events.pinned = BTreeMap::from([(s.route.id.clone(), specs)]);
     let results = run_batch(&cfg, make_agent, &|_, _, _, _| {}).map_err(|e| RegressError::Run {
@@ -408,5 +387,22 @@ mod tests {
             e.contains("meteor") && e.contains("pedestrian_crossing"),
             "{e}"
         );
+        assert!(
+            e.contains("ev.toml:10:8: [[event]]: attribute \"kind\": expected one of "),
+            "{e}"
+        );
+    }
+
+    #[test]
+    fn every_shipped_scenario_reads() {
+        let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests");
+        let files = collect(&[root.join("scenarios"), root.join("scenarios-tat")]).unwrap();
+        assert!(files.len() >= 10, "{files:?}");
+        for f in files {
+            let s = Scenario::read(&f).unwrap_or_else(|e| panic!("{e}"));
+            for e in &s.events {
+                assert!(EventKind::from_name(e.kind.get_ref()).is_some());
+            }
+        }
     }
 }

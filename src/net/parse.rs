@@ -176,15 +176,7 @@ fn clip(v: &str) -> String {
 }
 
 fn xml_error(path: &Path, e: roxmltree::Error) -> Box<ParseError> {
-    let pos = e.pos();
-    Box::new(ParseError {
-        path: path.to_path_buf(),
-        line: pos.row,
-        column: pos.col,
-        element: None,
-        attribute: None,
-        problem: Problem::Xml(e.to_string()),
-    })
+    Box::new(ParseError::xml(path, &e))
 }
 
 /// The junction an internal, crossing or walking-area edge lies in: its id without

@@ -5,7 +5,7 @@
 
 pub mod route_file;
 
-pub use route_file::{Coords, Keypoint, RouteFile, RouteFileError, RouteSpec};
+pub use route_file::{Coords, Keypoint, RouteFile, RouteSpec};
 
 pub mod demand;
 

@@ -16,6 +16,7 @@
 //! frame with `yaw` as an ENU heading in degrees. Elements other than `route`,
 //! `waypoint` and `weather` are ignored, as the leaderboard ignores them.
 
+use crate::file_error::{FileError, ParseError, Problem};
 use crate::geom::{carla_to_net, Point2, Vector2};
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
@@ -81,55 +82,32 @@ pub struct RouteFile {
     pub routes: Vec<RouteSpec>,
 }
 
-/// A route file that cannot be used.
-#[derive(Debug, thiserror::Error)]
-pub enum RouteFileError {
-    #[error("cannot read {path}")]
-    Io {
-        path: String,
-        source: std::io::Error,
-    },
-    #[error("{path}:{line}:{col}: {msg}")]
-    Invalid {
-        path: String,
-        line: u32,
-        col: u32,
-        msg: String,
-    },
-}
-
 impl RouteFile {
     /// Read a route file.
-    pub fn read(path: &Path, coords: Coords) -> Result<Self, RouteFileError> {
-        let text = std::fs::read_to_string(path).map_err(|source| RouteFileError::Io {
-            path: path.display().to_string(),
-            source,
-        })?;
+    pub fn read(path: &Path, coords: Coords) -> Result<Self, FileError> {
+        let text = crate::file_error::read_to_string(path)?;
         let mut file = Self::parse(&text, &path.display().to_string(), coords)?;
         file.path = Some(path.to_path_buf());
         Ok(file)
     }
 
     /// Parse route-file text; `origin` names it in errors.
-    pub fn parse(text: &str, origin: &str, coords: Coords) -> Result<Self, RouteFileError> {
-        let invalid = |pos: roxmltree::TextPos, msg: String| RouteFileError::Invalid {
-            path: origin.to_string(),
-            line: pos.row,
-            col: pos.col,
-            msg,
-        };
-        let doc = roxmltree::Document::parse(text)
-            .map_err(|e| invalid(e.pos(), format!("not well-formed XML: {e}")))?;
+    pub fn parse(text: &str, origin: &str, coords: Coords) -> Result<Self, FileError> {
+        let doc = roxmltree::Document::parse(text).map_err(|e| ParseError::xml(origin, &e))?;
         let root = doc.root_element();
-        let pos = |n: roxmltree::Node| doc.text_pos_at(n.range().start);
+        // Errors are placed at the start of the element at fault.
+        let invalid = |n: roxmltree::Node, element: String, problem: Problem| {
+            let pos = doc.text_pos_at(n.range().start);
+            ParseError::new(origin, (pos.row, pos.col), problem).in_element(element)
+        };
         if root.tag_name().name() != "routes" {
-            return Err(invalid(
-                pos(root),
-                format!(
-                    "expected a <routes> root element, found <{}>",
-                    root.tag_name().name()
-                ),
-            ));
+            let pos = doc.text_pos_at(root.range().start);
+            let found = root.tag_name().name().to_string();
+            let problem = Problem::Root {
+                expected: "<routes>",
+                found,
+            };
+            return Err(ParseError::new(origin, (pos.row, pos.col), problem).into());
         }
         let mut routes = Vec::new();
         let mut seen = std::collections::BTreeSet::new();
@@ -137,14 +115,16 @@ impl RouteFile {
             .children()
             .filter(|n| n.is_element() && n.has_tag_name("route"))
         {
-            let id = r
-                .attribute("id")
-                .ok_or_else(|| invalid(pos(r), "<route>: missing attribute \"id\"".into()))?;
+            let id = r.attribute("id").ok_or_else(|| {
+                invalid(r, "<route>".into(), Problem::MissingAttribute).at_attribute("id")
+            })?;
+            let element = format!("<route id=\"{id}\">");
             if !seen.insert(id.to_string()) {
-                return Err(invalid(
-                    pos(r),
-                    format!("<route id=\"{id}\">: duplicate route id"),
-                ));
+                let problem = Problem::Duplicate {
+                    kind: "route",
+                    id: id.to_string(),
+                };
+                return Err(invalid(r, element, problem).into());
             }
             let town = r.attribute("town").unwrap_or("").to_string();
             let mut keypoints = Vec::new();
@@ -152,24 +132,28 @@ impl RouteFile {
             for c in r.children().filter(|n| n.is_element()) {
                 match c.tag_name().name() {
                     "waypoint" => {
-                        let num = |name: &str,
-                                   required: bool|
-                         -> Result<Option<f64>, RouteFileError> {
+                        let num = |name: &str, required: bool| -> Result<Option<f64>, FileError> {
+                            let at = || {
+                                invalid(
+                                    c,
+                                    format!("{element} <waypoint>"),
+                                    Problem::MissingAttribute,
+                                )
+                                .at_attribute(name)
+                            };
                             match c.attribute(name) {
-                                None if required => Err(invalid(
-                                    pos(c),
-                                    format!("<route id=\"{id}\"> <waypoint>: missing attribute \"{name}\""),
-                                )),
+                                None if required => Err(at().into()),
                                 None => Ok(None),
                                 Some(v) => match v.trim().parse::<f64>() {
                                     Ok(x) if x.is_finite() => Ok(Some(x)),
-                                    _ => Err(invalid(
-                                        pos(c),
-                                        format!(
-                                            "<route id=\"{id}\"> <waypoint>: attribute \"{name}\": \
-                                             expected a finite number, found \"{v}\""
-                                        ),
-                                    )),
+                                    _ => Err(ParseError {
+                                        problem: Problem::Invalid {
+                                            expected: "a finite number".into(),
+                                            found: v.to_string(),
+                                        },
+                                        ..at()
+                                    }
+                                    .into()),
                                 },
                             }
                         };
@@ -202,27 +186,24 @@ impl RouteFile {
                 }
             }
             if keypoints.len() < 2 {
-                return Err(invalid(
-                    pos(r),
-                    format!(
-                        "<route id=\"{id}\">: expected at least 2 <waypoint>s, found {}",
-                        keypoints.len()
-                    ),
-                ));
+                let problem = Problem::TooFew {
+                    min: 2,
+                    what: "<waypoint>s",
+                    found: keypoints.len(),
+                };
+                return Err(invalid(r, element, problem).into());
             }
             routes.push(RouteSpec {
                 id: id.to_string(),
                 town,
                 keypoints,
                 weather,
-                line: pos(r).row,
+                line: doc.text_pos_at(r.range().start).row,
             });
         }
         if routes.is_empty() {
-            return Err(invalid(
-                pos(root),
-                "<routes>: expected at least one <route>".into(),
-            ));
+            let problem = Problem::MissingElement("route");
+            return Err(invalid(root, "<routes>".into(), problem).into());
         }
         Ok(Self { path: None, routes })
     }
@@ -350,5 +331,19 @@ mod tests {
             .unwrap_err()
             .to_string();
         assert!(e.contains("<routes>"), "{e}");
+        let cases = [
+            (bad, "bad.xml:3:5: <route id=\"7\"> <waypoint>: attribute \"y\": expected a finite number, found \"abc\""),
+            (one, "one.xml:1:9: <route id=\"a\">: expected at least 2 <waypoint>s, found 1"),
+            ("<trips/>", "t.xml:1:1: expected a <routes> root element, found <trips>"),
+            ("<routes/>", "t.xml:1:1: <routes>: missing required element <route>"),
+            ("<routes><route/></routes>", "t.xml:1:9: <route>: attribute \"id\": missing required attribute"),
+            ("<routes><route id=\"a\"><waypoint y=\"1\"/></route></routes>", "t.xml:1:23: <route id=\"a\"> <waypoint>: attribute \"x\": missing required attribute"),
+            ("<routes><route id=\"a\"><waypoint x=\"0\" y=\"1\"/><waypoint x=\"0\" y=\"1\"/></route><route id=\"a\"/></routes>", "t.xml:1:77: <route id=\"a\">: duplicate route id \"a\""),
+        ];
+        for (text, want) in cases {
+            let origin = want.split(':').next().unwrap();
+            let e = RouteFile::parse(text, origin, Coords::Net).unwrap_err();
+            assert_eq!(e.to_string(), want);
+        }
     }
 }
