@@ -10,7 +10,7 @@
 //!
 //! | floor | modules |
 //! | --- | --- |
-//! | 0 | [`units`], [`provision`], [`file_error`] |
+//! | 0 | [`units`], [`provision`], [`file_error`], [`xml`] |
 //! | 1 | [`geom`] |
 //! | 2 | [`traci`], [`net`], [`world`] |
 //! | 3 | [`scenario`], [`control`], [`model`] |
@@ -24,7 +24,8 @@
 //!
 //! - [`units`]: unit newtypes; [`provision`]: where the project's files and SUMO live;
 //!   [`file_error`]: the one error type of every file reader (file:line:col, element,
-//!   attribute, what was expected).
+//!   attribute, what was expected); [`xml`]: the one XML writer (quick-xml, the
+//!   project's layout).
 //! - [`geom`]: poses, polylines and frame conversions.
 //! - [`traci`]: the TraCI wire codec, an async connection, domains, subscriptions,
 //!   and the `sumo` launcher.
@@ -78,6 +79,7 @@ pub mod traci;
 pub mod train;
 pub mod units;
 pub mod world;
+pub mod xml;
 
 #[cfg(test)]
 mod layering_tests;

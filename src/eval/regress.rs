@@ -35,7 +35,6 @@ use crate::score::{InfractionKind, RouteRecord};
 use crate::sim::TrafficConfig;
 use serde::Deserialize;
 use std::collections::BTreeMap;
-use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
 /// One scenario file.
@@ -307,50 +306,41 @@ pub fn run_scenario(
     })
 }
 
-/// JUnit XML for a set of outcomes (one `<testcase>` per scenario).
+/// JUnit XML for a set of outcomes: one `<testsuite>` with a `<testcase>` per scenario
+/// (classname: the scenario file, name: its `name`), a failed assertion as a
+/// `<failure>` whose message lists them and whose text gives the route's scores.
 pub fn junit_xml(outcomes: &[Outcome]) -> String {
-    let esc = |s: &str| {
-        s.replace('&', "&amp;")
-            .replace('<', "&lt;")
-            .replace('>', "&gt;")
-            .replace('"', "&quot;")
-    };
-    let failed = outcomes.iter().filter(|o| !o.failures.is_empty()).count();
-    let total: f64 = outcomes.iter().map(|o| o.wall_s).sum();
-    let mut x = String::from("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
-    let _ = writeln!(
-        x,
-        "<testsuite name=\"tat-sumo regress\" tests=\"{}\" failures=\"{failed}\" errors=\"0\" time=\"{total:.3}\">",
-        outcomes.len()
-    );
+    use quick_junit::{NonSuccessKind, Report, TestCase, TestCaseStatus, TestSuite};
+    let secs = |s: f64| std::time::Duration::try_from_secs_f64(s).unwrap_or_default();
+    let mut suite = TestSuite::new("tat-sumo regress");
     for o in outcomes {
         let r = &o.record;
-        let _ = writeln!(
-            x,
-            "  <testcase classname=\"{}\" name=\"{}\" time=\"{:.3}\">",
-            esc(&o.scenario.path.display().to_string()),
-            esc(&o.scenario.name),
-            o.wall_s
-        );
-        if !o.failures.is_empty() {
-            let _ = writeln!(
-                x,
-                "    <failure message=\"{}\">{}</failure>",
-                esc(&o.failures.join("; ")),
-                esc(&format!(
-                    "status {} DS {:.2} RC {:.2} IS {:.3}, game time {:.1} s",
-                    r.status.as_str(),
-                    r.scores.score_composed.0,
-                    r.scores.score_route.0,
-                    r.scores.score_penalty.0,
-                    r.meta.duration_game
-                ))
-            );
-        }
-        x.push_str("  </testcase>\n");
+        let status = if o.failures.is_empty() {
+            TestCaseStatus::success()
+        } else {
+            let mut st = TestCaseStatus::non_success(NonSuccessKind::Failure);
+            st.set_message(o.failures.join("; "));
+            st.set_description(format!(
+                "status {} DS {:.2} RC {:.2} IS {:.3}, game time {:.1} s",
+                r.status.as_str(),
+                r.scores.score_composed.0,
+                r.scores.score_route.0,
+                r.scores.score_penalty.0,
+                r.meta.duration_game
+            ));
+            st
+        };
+        let mut case = TestCase::new(o.scenario.name.as_str(), status);
+        case.set_classname(o.scenario.path.display().to_string());
+        case.set_time(secs(o.wall_s));
+        suite.add_test_case(case);
     }
-    x.push_str("</testsuite>\n");
-    x
+    suite.set_time(secs(outcomes.iter().map(|o| o.wall_s).sum()));
+    let mut report = Report::new("tat-sumo regress");
+    report.set_time(suite.time.unwrap_or_default());
+    report.add_test_suite(suite);
+    // Serialising into memory fails only on I/O, which a Vec never has.
+    report.to_string().unwrap_or_default()
 }
 
 #[cfg(test)]
@@ -404,5 +394,67 @@ mod tests {
                 assert!(EventKind::from_name(e.kind.get_ref()).is_some());
             }
         }
+    }
+
+    #[test]
+    fn junit_report_names_each_scenario_and_its_failures() {
+        let record = RouteRecord::from_events(
+            0,
+            "0",
+            &[],
+            crate::units::Percent(100.0),
+            true,
+            None,
+            crate::score::RouteMeta::default(),
+            crate::score::LeaderboardVersion::V1_0,
+        );
+        let d = tempfile::tempdir().unwrap();
+        let mut s = Scenario::read(&write(d.path(), "a&b.toml", GOOD)).unwrap();
+        s.name = "stops <here> & \"there\"".into();
+        let pass = Outcome {
+            scenario: s.clone(),
+            record: record.clone(),
+            failures: vec![],
+            wall_s: 1.25,
+        };
+        let fail = Outcome {
+            failures: vec![
+                "red_light: 1, expected 0".into(),
+                "DS: 3.00, expected >= 80".into(),
+            ],
+            wall_s: 2.5,
+            ..pass.clone()
+        };
+        let x = junit_xml(&[pass, fail]);
+        let doc = roxmltree::Document::parse(&x).unwrap();
+        let suite = doc
+            .descendants()
+            .find(|n| n.has_tag_name("testsuite"))
+            .unwrap();
+        assert_eq!(suite.attribute("tests"), Some("2"));
+        assert_eq!(suite.attribute("failures"), Some("1"));
+        assert_eq!(suite.attribute("errors"), Some("0"));
+        assert_eq!(suite.attribute("time"), Some("3.750"));
+        let cases: Vec<_> = suite
+            .children()
+            .filter(|n| n.has_tag_name("testcase"))
+            .collect();
+        assert_eq!(cases.len(), 2);
+        assert_eq!(cases[0].attribute("name"), Some("stops <here> & \"there\""));
+        assert!(cases[0]
+            .attribute("classname")
+            .unwrap()
+            .ends_with("a&b.toml"));
+        assert_eq!(cases[1].attribute("time"), Some("2.500"));
+        let f = cases[1]
+            .children()
+            .find(|n| n.has_tag_name("failure"))
+            .unwrap();
+        assert_eq!(
+            f.attribute("message"),
+            Some("red_light: 1, expected 0; DS: 3.00, expected >= 80")
+        );
+        assert!(f.text().unwrap().starts_with("status "), "{x}");
+        assert!(!cases[0].children().any(|n| n.is_element()));
     }
 }

@@ -186,10 +186,11 @@ pub fn build_town_into(
     let _ = std::fs::remove_file(&raw);
     let text = text?;
     let (maj, min, pat) = sumo.version;
-    let header = format!(
-        "<!-- Built by tat-sumo (src/net/build.rs) from sumo-nets/{town}/{town}.netccfg with Eclipse SUMO \
-         {TOOL} {maj}.{min}.{pat}.\n     Do not edit: edit the sources (see sumo-nets/gen_towns.py) and rebuild. -->"
-    );
+    let header = crate::xml::comment(&format!(
+        " Built by tat-sumo (src/net/build.rs) from sumo-nets/{town}/{town}.netccfg with Eclipse SUMO \
+         {TOOL} {maj}.{min}.{pat}.\n     Do not edit: edit the sources (see sumo-nets/gen_towns.py) and rebuild. "
+    ))
+    .unwrap_or_default();
     let net = normalise_header(&text, &header).map_err(|what| BuildError::BadOutput {
         town: town.to_string(),
         tool: TOOL.to_string(),

@@ -18,8 +18,8 @@
 
 use crate::file_error::{FileError, ParseError, Problem};
 use crate::geom::{carla_to_net, Point2, Vector2};
+use crate::xml::XmlWriter;
 use std::collections::BTreeMap;
-use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
 /// How a route file's coordinates are to be read.
@@ -216,43 +216,37 @@ impl RouteFile {
     /// The file as leaderboard XML, in the net's frame. Numbers are written with 3
     /// decimals (millimetres), so a written file reads back to the same keypoints.
     pub fn to_xml(&self) -> String {
-        let mut s = String::from("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<routes>\n");
+        let mut w = XmlWriter::new();
+        w.start("routes", &[]);
         for r in &self.routes {
-            let _ = writeln!(
-                s,
-                "  <route id=\"{}\" town=\"{}\">",
-                escape(&r.id),
-                escape(&r.town)
-            );
+            w.start("route", &[("id", r.id.clone()), ("town", r.town.clone())]);
             if !r.weather.is_empty() {
-                s.push_str("    <weather");
-                for (k, v) in &r.weather {
-                    let _ = write!(s, " {}=\"{}\"", escape(k), escape(v));
-                }
-                s.push_str("/>\n");
+                let attributes: Vec<(&str, String)> = r
+                    .weather
+                    .iter()
+                    .map(|(k, v)| (k.as_str(), v.clone()))
+                    .collect();
+                w.empty("weather", &attributes);
             }
             for k in &r.keypoints {
-                let _ = writeln!(
-                    s,
-                    "    <waypoint x=\"{:.3}\" y=\"{:.3}\" z=\"{:.3}\" pitch=\"0.0\" roll=\"0.0\" yaw=\"{:.3}\"/>",
-                    k.x,
-                    k.y,
-                    k.z,
-                    k.yaw_deg.unwrap_or(0.0)
+                let mm = |v: f64| format!("{v:.3}");
+                w.empty(
+                    "waypoint",
+                    &[
+                        ("x", mm(k.x)),
+                        ("y", mm(k.y)),
+                        ("z", mm(k.z)),
+                        ("pitch", "0.0".into()),
+                        ("roll", "0.0".into()),
+                        ("yaw", mm(k.yaw_deg.unwrap_or(0.0))),
+                    ],
                 );
             }
-            s.push_str("  </route>\n");
+            w.end("route");
         }
-        s.push_str("</routes>\n");
-        s
+        w.end("routes");
+        w.finish()
     }
-}
-
-fn escape(v: &str) -> String {
-    v.replace('&', "&amp;")
-        .replace('<', "&lt;")
-        .replace('>', "&gt;")
-        .replace('"', "&quot;")
 }
 
 #[cfg(test)]
