@@ -10,6 +10,8 @@
 //!   stop signs, outside route lanes, route deviation, blocked, timeout).
 //! - [`record`]: route and global records, per-km rates, results.json read/write/merge.
 //! - [`summary`]: summary.md for people.
+//! - [`py_json`]: JSON as Python's `json.dump(indent=4, sort_keys=True)` writes it (a
+//!   serde_json formatter), for results.json.
 //!
 //! Units: metres, seconds (simulation time unless named `duration_system`), m/s.
 //! Frame: the net's (ENU, metres); yaws are ENU radians.
@@ -41,6 +43,7 @@
 
 pub mod criteria;
 pub mod penalty;
+pub mod py_json;
 pub mod record;
 pub mod summary;
 

@@ -544,9 +544,7 @@ impl Results {
     /// The file's text: sorted keys, 4-space indent, Python's float and string
     /// spellings (`json.dump(indent=4, sort_keys=True)`).
     pub fn to_json(&self) -> String {
-        let mut s = String::new();
-        write_py_json(&mut s, &self.to_value(), 0);
-        s
+        super::py_json::to_string(&self.to_value())
     }
 
     /// Read a results file.
@@ -661,86 +659,4 @@ pub fn merge(parts: &[Results]) -> Results {
     }
     out.refresh();
     out
-}
-
-/// JSON text as Python's `json.dump(v, indent=4, sort_keys=True)` writes it.
-fn write_py_json(out: &mut String, v: &Value, depth: usize) {
-    let pad = |out: &mut String, d: usize| {
-        out.push('\n');
-        out.push_str(&"    ".repeat(d));
-    };
-    match v {
-        Value::Null => out.push_str("null"),
-        Value::Bool(b) => out.push_str(if *b { "true" } else { "false" }),
-        Value::Number(n) => {
-            if let Some(i) = n.as_i64() {
-                out.push_str(&i.to_string());
-            } else if let Some(u) = n.as_u64() {
-                out.push_str(&u.to_string());
-            } else {
-                out.push_str(&super::py_float(n.as_f64().unwrap_or(f64::NAN)));
-            }
-        }
-        Value::String(s) => write_py_string(out, s),
-        Value::Array(a) => {
-            if a.is_empty() {
-                out.push_str("[]");
-                return;
-            }
-            out.push('[');
-            for (i, x) in a.iter().enumerate() {
-                if i > 0 {
-                    out.push(',');
-                }
-                pad(out, depth + 1);
-                write_py_json(out, x, depth + 1);
-            }
-            pad(out, depth);
-            out.push(']');
-        }
-        Value::Object(m) => {
-            if m.is_empty() {
-                out.push_str("{}");
-                return;
-            }
-            let mut keys: Vec<&String> = m.keys().collect();
-            keys.sort();
-            out.push('{');
-            for (i, k) in keys.iter().enumerate() {
-                if i > 0 {
-                    out.push(',');
-                }
-                pad(out, depth + 1);
-                write_py_string(out, k);
-                out.push_str(": ");
-                write_py_json(out, &m[k.as_str()], depth + 1);
-            }
-            pad(out, depth);
-            out.push('}');
-        }
-    }
-}
-
-/// A string as Python's `json` writes it with `ensure_ascii=True`.
-fn write_py_string(out: &mut String, s: &str) {
-    out.push('"');
-    for c in s.chars() {
-        match c {
-            '"' => out.push_str("\\\""),
-            '\\' => out.push_str("\\\\"),
-            '\n' => out.push_str("\\n"),
-            '\r' => out.push_str("\\r"),
-            '\t' => out.push_str("\\t"),
-            '\u{8}' => out.push_str("\\b"),
-            '\u{c}' => out.push_str("\\f"),
-            c if (c as u32) < 0x20 || (c as u32) > 0x7e => {
-                let mut buf = [0u16; 2];
-                for u in c.encode_utf16(&mut buf) {
-                    out.push_str(&format!("\\u{u:04x}"));
-                }
-            }
-            c => out.push(c),
-        }
-    }
-    out.push('"');
 }
