@@ -8,8 +8,12 @@
 //! that only another lane offers is still found, and is taken with as few changes as
 //! the distance allows. Costs are metres of lane `length`.
 //!
-//! Determinism: Dijkstra over a binary heap keyed by (cost, lane id), neighbours in
-//! file order, predecessors replaced only on a strictly lower cost; no hash maps.
+//! Both searches are one Dijkstra ([`shortest_path`]) over dense state indices.
+//! Determinism: a binary heap keyed by (cost, state index), neighbours in file order,
+//! predecessors replaced only on a strictly lower cost; no hash maps. (Not
+//! petgraph's: its `dijkstra` gives costs only, and its `astar` breaks ties between
+//! equal costs in heap order, not by state, and offers no early stop on a goal
+//! predicate over product states — routes would change where costs tie.)
 
 use super::{admits, EdgeFunction, EdgeId, LaneId, Net, VClass};
 use crate::geom::{Point2, PolyLine};
@@ -156,6 +160,55 @@ impl Ord for Cost {
     }
 }
 
+/// Dijkstra from `start` (entered at cost `start_cost`) over states `0..n` to the
+/// first state popped for which `is_goal` holds. `expand(state, cost, relax)` offers
+/// each neighbour as `relax(next, cost_to_next, how)`, in a fixed order; a state's
+/// predecessor is replaced only on a strictly lower cost and the heap pops equal
+/// costs in state order, so ties resolve the same way every time.
+///
+/// Returns the path from `start` to the goal as `(state, how it was entered)` (`None`
+/// for `start`) and the goal's cost; `None` when no goal is reachable.
+#[allow(clippy::type_complexity)]
+fn shortest_path<H: Copy>(
+    n: usize,
+    start: usize,
+    start_cost: f64,
+    mut is_goal: impl FnMut(usize) -> bool,
+    mut expand: impl FnMut(usize, f64, &mut dyn FnMut(usize, f64, H)),
+) -> Option<(Vec<(usize, Option<H>)>, f64)> {
+    let mut dist = vec![f64::INFINITY; n];
+    let mut pred: Vec<Option<(usize, H)>> = vec![None; n];
+    let mut heap = BinaryHeap::new();
+    dist[start] = start_cost;
+    heap.push(Reverse((Cost(start_cost), start)));
+    while let Some(Reverse((Cost(d), here))) = heap.pop() {
+        if d > dist[here] {
+            continue;
+        }
+        if is_goal(here) {
+            let mut path = vec![(here, None)];
+            let mut at = here;
+            while let Some((p, how)) = pred[at] {
+                if let Some(last) = path.last_mut() {
+                    last.1 = Some(how);
+                }
+                path.push((p, None));
+                at = p;
+            }
+            path.reverse();
+            return Some((path, d));
+        }
+        expand(here, d, &mut |next, nd, how| {
+            if nd < dist[next] {
+                dist[next] = nd;
+                pred[next] = Some((here, how));
+                heap.push(Reverse((Cost(nd), next)));
+            }
+        });
+    }
+    None
+}
+
 impl Net {
     fn lane_admits(&self, lane: LaneId, vclass: Option<VClass>) -> bool {
         admits(self.lane(lane).permissions, vclass)
@@ -202,67 +255,45 @@ impl Net {
         };
         let penalty = opts.lane_change_penalty.max(0.0);
 
-        // A state is (lane, entered at from_pos on the start edge?). Its key is the
-        // cost of having driven to the lane's end. States on the start edge reached
-        // without leaving it were entered at `from_pos`, so they reach `to_pos` only
-        // if it lies ahead.
-        let n = self.lanes().len();
+        // A state is (lane, entered at from_pos on the start edge?), index
+        // `2 * lane + initial` (so state order is (lane id, initial) order). Its cost
+        // is that of having driven to the lane's end. States on the start edge
+        // reached without leaving it were entered at `from_pos`, so they reach
+        // `to_pos` only if it lies ahead.
         let idx = |l: LaneId, initial: bool| l.index() * 2 + initial as usize;
-        let mut dist = vec![f64::INFINITY; 2 * n];
-        let mut pred: Vec<Option<(usize, StepKind)>> = vec![None; 2 * n];
-        let mut heap = BinaryHeap::new();
-        let start = idx(from, true);
-        dist[start] = len(from) - from_pos;
-        heap.push(Reverse((Cost(dist[start]), from, true)));
-
-        let mut goal = None;
-        while let Some(Reverse((Cost(d), lane, initial))) = heap.pop() {
-            let here = idx(lane, initial);
-            if d > dist[here] {
-                continue;
-            }
-            if lane == to && (!initial || from_pos <= to_pos) {
-                goal = Some(here);
-                break;
-            }
-            let mut relax = |next: LaneId, next_initial: bool, nd: f64, kind: StepKind| {
-                let j = idx(next, next_initial);
-                if nd < dist[j] {
-                    dist[j] = nd;
-                    pred[j] = Some((here, kind));
-                    heap.push(Reverse((Cost(nd), next, next_initial)));
+        let state = |i: usize| (LaneId((i / 2) as u32), i % 2 == 1);
+        let (chain, _) = shortest_path(
+            2 * self.lanes().len(),
+            idx(from, true),
+            len(from) - from_pos,
+            |i| {
+                let (lane, initial) = state(i);
+                lane == to && (!initial || from_pos <= to_pos)
+            },
+            |i, d, relax| {
+                let (lane, initial) = state(i);
+                for next in self.follow_lanes(lane, vc) {
+                    relax(idx(next, false), d + len(next), StepKind::Follow);
                 }
-            };
-            for next in self.follow_lanes(lane, vc) {
-                relax(next, false, d + len(next), StepKind::Follow);
-            }
-            if self.lane_edge(lane).function == EdgeFunction::Normal {
-                for side in [-1, 1] {
-                    if let Some(next) = self
-                        .lane_beside(lane, side)
-                        .filter(|l| self.lane_admits(*l, vc))
-                    {
-                        // Driving on from the same position on a lane of (about) the
-                        // same length; never cheaper than staying.
-                        let nd = d + penalty + (len(next) - len(lane)).max(0.0);
-                        relax(next, initial, nd, StepKind::LaneChange);
+                if self.lane_edge(lane).function == EdgeFunction::Normal {
+                    for side in [-1, 1] {
+                        if let Some(next) = self
+                            .lane_beside(lane, side)
+                            .filter(|l| self.lane_admits(*l, vc))
+                        {
+                            // Driving on from the same position on a lane of (about)
+                            // the same length; never cheaper than staying.
+                            let nd = d + penalty + (len(next) - len(lane)).max(0.0);
+                            relax(idx(next, initial), nd, StepKind::LaneChange);
+                        }
                     }
                 }
-            }
-        }
-
-        let goal = goal?;
-        let mut chain = vec![(goal, StepKind::Start)];
-        let mut at = goal;
-        while let Some((p, kind)) = pred[at] {
-            chain.last_mut().expect("chain starts non-empty").1 = kind;
-            chain.push((p, StepKind::Start));
-            at = p;
-        }
-        chain.reverse();
+            },
+        )?;
         let mut steps: Vec<RouteStep> = Vec::with_capacity(chain.len());
-        for (state, kind) in chain {
-            let lane = LaneId((state / 2) as u32);
+        for (i, kind) in chain {
+            let (lane, _) = state(i);
+            let kind = kind.unwrap_or(StepKind::Start);
             let from = match kind {
                 StepKind::Start => from_pos,
                 StepKind::Follow => 0.0,
@@ -317,48 +348,31 @@ impl Net {
         if !usable(from) || !usable(to) {
             return None;
         }
-        let n = self.edges().len();
-        let mut dist = vec![f64::INFINITY; n];
-        let mut pred: Vec<Option<EdgeId>> = vec![None; n];
-        let mut heap = BinaryHeap::new();
-        dist[from.index()] = elen(from);
-        heap.push(Reverse((Cost(dist[from.index()]), from)));
-        while let Some(Reverse((Cost(d), e))) = heap.pop() {
-            if d > dist[e.index()] {
-                continue;
-            }
-            if e == to {
-                let mut edges = vec![to];
-                while let Some(p) = pred[edges.last().expect("non-empty").index()] {
-                    edges.push(p);
-                }
-                edges.reverse();
-                return Some(EdgeRoute {
-                    edges,
-                    length: Meters(d),
-                });
-            }
-            for lane in &self.edge(e).lanes {
-                if !self.lane_admits(*lane, vclass) {
-                    continue;
-                }
-                for c in self.outgoing(*lane) {
-                    let next = self.lane(c.to_lane).edge;
-                    if !admits(c.permissions, vclass)
-                        || !self.lane_admits(c.to_lane, vclass)
-                        || self.edge(next).function != EdgeFunction::Normal
-                    {
+        let (path, d) = shortest_path(
+            self.edges().len(),
+            from.index(),
+            elen(from),
+            |i| i == to.index(),
+            |i, d, relax| {
+                for lane in &self.edge(EdgeId(i as u32)).lanes {
+                    if !self.lane_admits(*lane, vclass) {
                         continue;
                     }
-                    let nd = d + elen(next);
-                    if nd < dist[next.index()] {
-                        dist[next.index()] = nd;
-                        pred[next.index()] = Some(e);
-                        heap.push(Reverse((Cost(nd), next)));
+                    for c in self.outgoing(*lane) {
+                        let next = self.lane(c.to_lane).edge;
+                        if admits(c.permissions, vclass)
+                            && self.lane_admits(c.to_lane, vclass)
+                            && self.edge(next).function == EdgeFunction::Normal
+                        {
+                            relax(next.index(), d + elen(next), ());
+                        }
                     }
                 }
-            }
-        }
-        None
+            },
+        )?;
+        Some(EdgeRoute {
+            edges: path.into_iter().map(|(i, _)| EdgeId(i as u32)).collect(),
+            length: Meters(d),
+        })
     }
 }
