@@ -10,7 +10,7 @@
 //!
 //! | floor | modules |
 //! | --- | --- |
-//! | 0 | [`units`], [`provision`], [`file_error`], [`xml`] |
+//! | 0 | [`units`], [`provision`], [`file_error`], [`xml`], [`numeric`] |
 //! | 1 | [`geom`] |
 //! | 2 | [`traci`], [`net`], [`world`] |
 //! | 3 | [`scenario`], [`control`], [`model`] |
@@ -25,7 +25,8 @@
 //! - [`units`]: unit newtypes; [`provision`]: where the project's files and SUMO live;
 //!   [`file_error`]: the one error type of every file reader (file:line:col, element,
 //!   attribute, what was expected); [`xml`]: the one XML writer (quick-xml, the
-//!   project's layout).
+//!   project's layout); [`numeric`]: FNV-1a, SplitMix64, Box–Muller and the median,
+//!   once for every user.
 //! - [`geom`]: poses, polylines and frame conversions.
 //! - [`traci`]: the TraCI wire codec, an async connection, domains, subscriptions,
 //!   and the `sumo` launcher.
@@ -68,6 +69,7 @@ pub mod file_error;
 pub mod geom;
 pub mod model;
 pub mod net;
+pub mod numeric;
 pub mod plot;
 pub mod provision;
 pub mod record;

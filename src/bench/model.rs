@@ -18,6 +18,7 @@
 use crate::model::config::DecoderKind;
 use crate::model::kernels::AdamW;
 use crate::model::{DrivingModel, Mode, ModelConfig, ModelInputs};
+use crate::numeric::median;
 use crate::provision::{project_root, venv_python};
 use candle_core::{Device, Tensor};
 use candle_nn::{Optimizer, ParamsAdamW};
@@ -122,20 +123,6 @@ pub fn decoder_name(d: DecoderKind) -> &'static str {
         DecoderKind::Gru => "gru",
         DecoderKind::Cilrs => "cilrs",
     }
-}
-
-fn median(v: &[f64]) -> Option<f64> {
-    if v.is_empty() {
-        return None;
-    }
-    let mut v = v.to_vec();
-    v.sort_by(f64::total_cmp);
-    let n = v.len();
-    Some(if n % 2 == 1 {
-        v[n / 2]
-    } else {
-        (v[n / 2 - 1] + v[n / 2]) / 2.0
-    })
 }
 
 /// Random inputs of the model's sizes: image, LiDAR, target, ground-truth waypoints.
@@ -493,16 +480,4 @@ pub fn run(
         batch: cfg.batch,
         rounds: cfg.rounds,
     })
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn median_of_odd_and_even_counts() {
-        assert_eq!(median(&[]), None);
-        assert_eq!(median(&[3.0, 1.0, 2.0]), Some(2.0));
-        assert_eq!(median(&[4.0, 1.0, 2.0, 3.0]), Some(2.5));
-    }
 }

@@ -12,6 +12,7 @@
 
 use crate::agent::expert::ExpertAgent;
 use crate::net::Net;
+use crate::numeric::median;
 use crate::scenario::{plan_route, PlanOptions, RouteFile};
 use crate::sensors::lidar::{self, Sweep};
 use crate::sensors::{camera, Bev, Scene, SceneConfig, SensorRig};
@@ -88,14 +89,6 @@ impl TickObserver for Keep {
     }
 }
 
-fn median(mut v: Vec<f64>) -> f64 {
-    v.sort_by(f64::total_cmp);
-    if v.is_empty() {
-        return f64::NAN;
-    }
-    v[v.len() / 2]
-}
-
 fn ms<T>(f: impl FnOnce() -> T) -> (T, f64) {
     let t = Instant::now();
     let out = f();
@@ -169,16 +162,16 @@ pub async fn run(cfg: &SensorBenchConfig, work: &Path) -> anyhow::Result<SensorB
         }
     }
     let n = keep.worlds.len();
-    let lidar_half_ms = median(half);
+    let lidar_half_ms = median(&half).unwrap_or(f64::NAN);
     Ok(SensorBench {
-        scene_build_ms: median(builds),
+        scene_build_ms: median(&builds).unwrap_or(f64::NAN),
         lidar_half_ms,
-        lidar_full_ms: median(full),
-        bev_ms: median(bev),
-        camera_ms: median(cam),
+        lidar_full_ms: median(&full).unwrap_or(f64::NAN),
+        bev_ms: median(&bev).unwrap_or(f64::NAN),
+        camera_ms: median(&cam).unwrap_or(f64::NAN),
         rays_per_s: rays as f64 / (lidar_half_ms / 1e3),
-        lidar_half_all_boxes_ms: median(brute),
-        lidar_half_parry_ms: median(parry),
+        lidar_half_all_boxes_ms: median(&brute).unwrap_or(f64::NAN),
+        lidar_half_parry_ms: median(&parry).unwrap_or(f64::NAN),
         worlds: n,
         mean_actors: keep.worlds.iter().map(|w| w.actors.len()).sum::<usize>() as f64 / n as f64,
         mean_points_half: points as f64 / (n * cfg.repeats.max(1)) as f64,

@@ -15,6 +15,7 @@
 //! reported.
 
 use crate::net::Net;
+use crate::numeric::median;
 use crate::provision::{project_root, venv_python, SumoInstall};
 use crate::scenario::{
     demand_xml, generate_routes, plan_route, DemandConfig, DemandEdges, GenConfig, PlanOptions,
@@ -204,22 +205,12 @@ pub async fn run(
             rows.push(Row {
                 vehicles: w.vehicles,
                 method: m,
-                steps_per_s: median(&s),
+                steps_per_s: median(&s).unwrap_or(f64::NAN),
                 samples: s,
             });
         }
     }
     Ok((rows, observed))
-}
-
-fn median(v: &[f64]) -> f64 {
-    let mut s = v.to_vec();
-    s.sort_by(f64::total_cmp);
-    match s.len() {
-        0 => f64::NAN,
-        n if n % 2 == 1 => s[n / 2],
-        n => (s[n / 2 - 1] + s[n / 2]) / 2.0,
-    }
 }
 
 fn prepare(

@@ -536,7 +536,7 @@ mod tests {
     use candle_nn::VarMap;
 
     use super::*;
-    use crate::model::layers::SplitMix64;
+    use crate::numeric::SplitMix64;
 
     fn tiny(kind: DecoderKind, d: usize, heads: usize, z: usize) -> ModelConfig {
         let mut cfg = ModelConfig::compact().with_decoder(kind);

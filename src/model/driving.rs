@@ -27,9 +27,10 @@ use super::config::{BackboneKind, DecoderKind, FeatureFusion, ModelConfig};
 use super::decoder::TatDecoder;
 use super::fusion::TransfuserBackbone;
 use super::gru::GruDecoder;
-use super::layers::{SeededVarMap, SharedRng, SplitMix64};
+use super::layers::{SeededVarMap, SharedRng};
 use super::resnet::ResNet;
 use super::ModelError;
+use crate::numeric::SplitMix64;
 
 /// ImageNet's per-channel mean and standard deviation (torchvision; Transfuser's
 /// `normalize_imagenet`).

@@ -14,6 +14,7 @@ use candle_core::{DType, Device, Module, Result, Shape, Tensor, Var};
 use candle_nn::{Init, VarBuilder, VarMap};
 
 use super::config::Activation;
+use crate::numeric::{Fnv1a, SplitMix64};
 
 /// PyTorch's default negative slope of `nn.LeakyReLU`.
 pub(crate) const LEAKY_SLOPE: f64 = 0.01;
@@ -80,44 +81,6 @@ pub(crate) fn softmax_last(xs: &Tensor) -> Result<Tensor> {
     super::kernels::softmax_last(xs)
 }
 
-/// SplitMix64 (Steele, Lea, Flood 2014): a tiny, fast, well-mixed generator; enough
-/// for initial weights and dropout masks, and it needs no dependency.
-#[derive(Clone, Debug)]
-pub(crate) struct SplitMix64(u64);
-
-impl SplitMix64 {
-    pub(crate) fn new(seed: u64) -> Self {
-        Self(seed)
-    }
-
-    fn next_u64(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-
-    /// Uniform in [0, 1).
-    pub(crate) fn uniform(&mut self) -> f64 {
-        (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64
-    }
-
-    /// Standard normal (Box–Muller).
-    pub(crate) fn normal(&mut self) -> f64 {
-        let u1 = 1.0 - self.uniform(); // (0, 1]: ln stays finite
-        let u2 = self.uniform();
-        (-2.0 * u1.ln()).sqrt() * (std::f64::consts::TAU * u2).cos()
-    }
-}
-
-/// FNV-1a, to give every parameter name its own random stream.
-fn fnv1a(s: &str) -> u64 {
-    s.bytes().fold(0xcbf2_9ce4_8422_2325, |h, b| {
-        (h ^ u64::from(b)).wrapping_mul(0x0000_0100_0000_01b3)
-    })
-}
-
 /// The values candle's `Init` describes, drawn from `rng` instead of candle's
 /// unseedable generator.
 fn init_values(shape: &Shape, init: Init, rng: &mut SplitMix64) -> Vec<f32> {
@@ -172,7 +135,7 @@ impl candle_nn::var_builder::SimpleBackend for SeededVarMap {
             }
             return Ok(var.as_tensor().clone());
         }
-        let mut rng = SplitMix64::new(self.seed ^ fnv1a(name));
+        let mut rng = SplitMix64::new(self.seed ^ Fnv1a::of(name));
         let values = init_values(&s, h, &mut rng);
         let t = Tensor::from_vec(values, s, dev)?.to_dtype(dtype)?;
         let var = Var::from_tensor(&t)?;

@@ -91,7 +91,7 @@ struct Batch {
 /// A batch of `b` random samples (fixed by `seed`) for `cfg`.
 fn batch(cfg: &ModelConfig, b: usize, seed: u64) -> Batch {
     let dev = Device::Cpu;
-    let mut rng = layers::SplitMix64::new(seed);
+    let mut rng = crate::numeric::SplitMix64::new(seed);
     let mut uniform = |shape: &[usize], lo: f64, hi: f64| {
         let n: usize = shape.iter().product();
         let v: Vec<f32> = (0..n)

@@ -26,6 +26,7 @@ pub mod lidar;
 pub mod scene;
 pub mod topdown;
 
+pub use crate::numeric::Fnv1a;
 pub use bev::{Bev, BevConfig};
 pub use camera::{CameraConfig, CameraFrame};
 pub use cuboid::Cuboid;
@@ -208,36 +209,4 @@ pub fn observe(
         .camera
         .then(|| camera::render(scene, world, &rig.camera));
     Observation { bev, camera }
-}
-
-/// FNV-1a, 64 bit: a stable hash for digests and for seeding colours from ids (std's
-/// hasher may change between releases).
-#[derive(Clone, Copy, Debug)]
-pub struct Fnv1a(u64);
-
-impl Fnv1a {
-    pub fn new() -> Self {
-        Fnv1a(0xcbf2_9ce4_8422_2325)
-    }
-    pub fn write(&mut self, bytes: &[u8]) {
-        for &b in bytes {
-            self.0 ^= b as u64;
-            self.0 = self.0.wrapping_mul(0x0000_0100_0000_01b3);
-        }
-    }
-    pub fn finish(&self) -> u64 {
-        self.0
-    }
-    /// The hash of one string.
-    pub fn of(s: &str) -> u64 {
-        let mut h = Fnv1a::new();
-        h.write(s.as_bytes());
-        h.finish()
-    }
-}
-
-impl Default for Fnv1a {
-    fn default() -> Self {
-        Self::new()
-    }
 }

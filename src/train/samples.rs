@@ -115,7 +115,7 @@ fn is_validation(routes_file: &str, route_id: &str, share: f64) -> bool {
         .file_name()
         .map(|n| n.to_string_lossy().into_owned())
         .unwrap_or_default();
-    let h = crate::sensors::Fnv1a::of(&format!("{name}#{route_id}"));
+    let h = crate::numeric::Fnv1a::of(&format!("{name}#{route_id}"));
     ((h % 10_000) as f64) < share * 10_000.0
 }
 
