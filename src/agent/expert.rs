@@ -35,7 +35,7 @@
 
 use super::{Agent, AgentError, AgentInput, AgentOutput, RouteContext};
 use crate::control::{ControllerConfig, WaypointController};
-use crate::geom::{Point2, Pose2, Vector2};
+use crate::geom::{distance_to_polygon, Point2, Pose2, Vector2};
 use crate::net::{Direction, EdgeFunction, Net, StepKind};
 use crate::scenario::PlannedRoute;
 use crate::sensors::Sensors;
@@ -800,7 +800,7 @@ fn yield_conflict(
         if (p - ego).dot(&ego_fwd) < -2.0 && (p - ego).norm() < 15.0 {
             continue;
         }
-        let dist = polygon_distance(&c.shape, p);
+        let dist = distance_to_polygon(&c.shape, p);
         if dist <= 0.0 {
             if a.speed > cfg.moving_speed_m_s * 2.5 {
                 return true;
@@ -819,34 +819,6 @@ fn yield_conflict(
         }
     }
     false
-}
-
-/// Distance from `p` to the polygon's outline, 0 inside.
-fn polygon_distance(poly: &[Point2], p: Point2) -> f64 {
-    let n = poly.len();
-    let mut inside = false;
-    let mut best = f64::INFINITY;
-    for i in 0..n {
-        let (a, b) = (poly[i], poly[(i + 1) % n]);
-        if (a.y > p.y) != (b.y > p.y) {
-            let x = a.x + (p.y - a.y) / (b.y - a.y) * (b.x - a.x);
-            if p.x < x {
-                inside = !inside;
-            }
-        }
-        let ab = b - a;
-        let t = if ab.norm_squared() > 0.0 {
-            ((p - a).dot(&ab) / ab.norm_squared()).clamp(0.0, 1.0)
-        } else {
-            0.0
-        };
-        best = best.min((p - (a + ab * t)).norm());
-    }
-    if inside {
-        0.0
-    } else {
-        best
-    }
 }
 
 impl Default for ExpertAgent {

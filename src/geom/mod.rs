@@ -1,5 +1,6 @@
-//! Geometry: the nalgebra aliases used everywhere, poses and frame conversions, and
-//! polylines (lane shapes, routes).
+//! Geometry: the nalgebra aliases used everywhere, poses and frame conversions,
+//! polylines (lane shapes, routes), and polygons and boxes (overlap, containment,
+//! distance) with a line-crossing test.
 //!
 //! Frames, stated once:
 //! - **World (SUMO net) frame**: the net's own x/y in metres, ENU (x east, y north),
@@ -12,9 +13,11 @@
 //! - **CARLA world frame**: left-handed, y flipped, shifted by the net's `netOffset`
 //!   ([`carla_to_net`] / [`net_to_carla`]).
 
+mod polygon;
 mod polyline;
 mod pose;
 
+pub use polygon::{crosses_forward, distance_to_polygon, point_in_polygon, polygons_overlap, Aabb};
 pub use polyline::{project_on_segment, PolyLine, Projection, SegmentProjection};
 pub use pose::{carla_to_net, net_to_carla, Pose2};
 

@@ -53,7 +53,7 @@
 use super::penalty::{Infraction, InfractionKind, LeaderboardVersion};
 use super::py_location;
 use super::record::{RouteMeta, RouteRecord, RouteStatus};
-use crate::geom::{Point2, Vector2};
+use crate::geom::{crosses_forward, point_in_polygon, polygons_overlap, Aabb, Point2, Vector2};
 use crate::net::{ConnectionId, EdgeFunction, Lane, LaneId, Net, TlsId, VClass};
 use crate::scenario::PlannedRoute;
 use crate::units::{Meters, Percent, Seconds};
@@ -211,56 +211,11 @@ impl RouteCompletion {
 
 // ---------------------------------------------------------------------------------
 
-/// Whether two convex polygons overlap (separating-axis test; touching counts).
-pub fn polygons_overlap(a: &[Point2], b: &[Point2]) -> bool {
-    for poly in [a, b] {
-        for i in 0..poly.len() {
-            let e = poly[(i + 1) % poly.len()] - poly[i];
-            let axis = Vector2::new(-e.y, e.x);
-            if axis.norm_squared() == 0.0 {
-                continue;
-            }
-            let (amin, amax) = project(a, &axis);
-            let (bmin, bmax) = project(b, &axis);
-            if amax < bmin || bmax < amin {
-                return false;
-            }
-        }
-    }
-    true
-}
-
-fn project(poly: &[Point2], axis: &Vector2) -> (f64, f64) {
-    poly.iter()
-        .map(|p| p.coords.dot(axis))
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| {
-            (lo.min(v), hi.max(v))
-        })
-}
-
-/// Whether `p` lies inside polygon `poly` (even-odd rule).
-pub fn point_in_polygon(p: Point2, poly: &[Point2]) -> bool {
-    let mut inside = false;
-    let n = poly.len();
-    if n < 3 {
-        return false;
-    }
-    let mut j = n - 1;
-    for i in 0..n {
-        let (a, b) = (poly[i], poly[j]);
-        if (a.y > p.y) != (b.y > p.y) && p.x < (b.x - a.x) * (p.y - a.y) / (b.y - a.y) + a.x {
-            inside = !inside;
-        }
-        j = i;
-    }
-    inside
-}
-
 /// The paved road of a net: car lanes and junction outlines (see the module docs).
 #[derive(Clone, Debug)]
 pub struct PavedArea {
-    /// Junction outlines with their bounding boxes `[xmin, ymin, xmax, ymax]`.
-    junctions: Vec<(Vec<Point2>, [f64; 4])>,
+    /// Junction outlines with their bounding boxes.
+    junctions: Vec<(Vec<Point2>, Aabb)>,
     /// The widest lane's half width, metres (bounds the spatial query).
     max_half_width: f64,
 }
@@ -282,23 +237,7 @@ impl PavedArea {
             .junctions()
             .iter()
             .filter(|j| !j.is_internal() && j.shape.len() >= 3)
-            .map(|j| {
-                let mut bb = [
-                    f64::INFINITY,
-                    f64::INFINITY,
-                    f64::NEG_INFINITY,
-                    f64::NEG_INFINITY,
-                ];
-                for p in &j.shape {
-                    bb = [
-                        bb[0].min(p.x),
-                        bb[1].min(p.y),
-                        bb[2].max(p.x),
-                        bb[3].max(p.y),
-                    ];
-                }
-                (j.shape.clone(), bb)
-            })
+            .map(|j| (j.shape.clone(), Aabb::around(&j.shape)))
             .collect();
         let max_half_width = net
             .lanes()
@@ -324,13 +263,10 @@ impl PavedArea {
         {
             return Ground::Road;
         }
-        let in_junction = self.junctions.iter().any(|(shape, bb)| {
-            p.x >= bb[0]
-                && p.x <= bb[2]
-                && p.y >= bb[1]
-                && p.y <= bb[3]
-                && point_in_polygon(p, shape)
-        });
+        let in_junction = self
+            .junctions
+            .iter()
+            .any(|(shape, bb)| bb.contains(p) && point_in_polygon(p, shape));
         if in_junction {
             return Ground::Road;
         }
@@ -524,14 +460,9 @@ impl RedLights {
             if (front - line.p).norm() > step + line.half_width + 1.0 {
                 continue;
             }
-            let a = (prev - line.p).dot(&line.dir);
-            let b = (front - line.p).dot(&line.dir);
-            if !(a < 0.0 && b >= 0.0) || fwd.dot(&line.dir) <= 0.0 {
-                continue;
-            }
-            let q = prev + (front - prev) * (-a / (b - a));
-            let normal = Vector2::new(-line.dir.y, line.dir.x);
-            if (q - line.p).dot(&normal).abs() > line.half_width {
+            if fwd.dot(&line.dir) <= 0.0
+                || !crosses_forward(prev, front, line.p, line.dir, line.half_width)
+            {
                 continue;
             }
             let conn = self.link_taken(net, line, front + fwd * RED_LIGHT_LOOKAHEAD);

@@ -576,19 +576,6 @@ fn crash_status_from_the_runner() {
 }
 
 #[test]
-fn box_overlap() {
-    let a = crate::world::box_corners(&Pose2::new(0.0, 0.0, 0.0), 4.0, 2.0);
-    let touching = crate::world::box_corners(&Pose2::new(3.9, 0.0, 0.0), 4.0, 2.0);
-    let apart = crate::world::box_corners(&Pose2::new(4.1, 0.0, 0.0), 4.0, 2.0);
-    // Rotated 45° near the corner: AABB overlap but separated along a diagonal.
-    let diag =
-        crate::world::box_corners(&Pose2::new(3.3, 2.3, std::f64::consts::FRAC_PI_4), 2.0, 1.0);
-    assert!(polygons_overlap(&a, &touching));
-    assert!(!polygons_overlap(&a, &apart));
-    assert!(!polygons_overlap(&a, &diag));
-}
-
-#[test]
 fn wrong_direction_after_a_junction() {
     let net = tiny();
     let r = route(&net);

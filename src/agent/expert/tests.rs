@@ -77,28 +77,6 @@ fn ego_box(pose: &Pose2) -> [Point2; 4] {
     box_corners(pose, EGO_LENGTH, EGO_WIDTH)
 }
 
-/// Separating-axis test for two convex quadrilaterals.
-fn boxes_overlap(a: &[Point2; 4], b: &[Point2; 4]) -> bool {
-    for poly in [a, b] {
-        for i in 0..4 {
-            let e = poly[(i + 1) % 4] - poly[i];
-            let axis = Vector2::new(-e.y, e.x);
-            let pa = a.iter().map(|p| p.coords.dot(&axis));
-            let pb = b.iter().map(|p| p.coords.dot(&axis));
-            let (amin, amax) = pa.fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), x| {
-                (l.min(x), h.max(x))
-            });
-            let (bmin, bmax) = pb.fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), x| {
-                (l.min(x), h.max(x))
-            });
-            if amax < bmin || bmax < amin {
-                return false;
-            }
-        }
-    }
-    true
-}
-
 /// Drive `route` from `start` for up to `max_time` s; `scene(t, ego)` gives the
 /// actors and light states of each tick. Ends 1 s after the ego has stopped within
 /// 2 m of the route's end.
@@ -236,7 +214,9 @@ fn actor(id: &str, kind: ActorKind, pose: Pose2, speed: f64, length: f64, width:
 fn never_overlaps(run: &Run) -> bool {
     run.ticks.iter().all(|t| {
         let e = ego_box(&t.pose);
-        t.actors.iter().all(|a| !boxes_overlap(&e, &a.corners()))
+        t.actors
+            .iter()
+            .all(|a| !crate::geom::polygons_overlap(&e, &a.corners()))
     })
 }
 
