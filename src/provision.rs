@@ -1,4 +1,5 @@
-//! Where the project's files and SUMO live.
+//! Where the project's files and SUMO live, and the temporary work folders commands
+//! run SUMO in ([`WorkDir`]).
 //!
 //! SUMO is looked for, in order, under `$SUMO_HOME/bin`, on `PATH`, and in the
 //! project-local virtual environment `.venv` that `scripts/setup.sh` fills from PyPI
@@ -156,6 +157,50 @@ pub fn venv_python() -> Option<PathBuf> {
     p.is_file().then_some(p)
 }
 
+/// A fresh folder for one command's temporary files (SUMO's configs and outputs),
+/// `<temp>/tat-sumo-<what>-<pid>-<n>` under [`std::env::temp_dir`], private to the
+/// user on Unix; removed with everything in it when dropped. (The run-time stand-in
+/// for `tempfile::TempDir`, which is only a test dependency.)
+#[derive(Debug)]
+pub struct WorkDir {
+    path: PathBuf,
+}
+
+impl WorkDir {
+    /// Create the folder; `what` names the command in its name.
+    pub fn new(what: &str) -> std::io::Result<WorkDir> {
+        use std::sync::atomic::{AtomicU64, Ordering};
+        static NEXT: AtomicU64 = AtomicU64::new(0);
+        let base = std::env::temp_dir();
+        let mut last = None;
+        // Names taken (by a stale folder of a dead process with the same pid) are
+        // skipped; a few hundred tries are plenty.
+        for _ in 0..256 {
+            let n = NEXT.fetch_add(1, Ordering::Relaxed);
+            let path = base.join(format!("tat-sumo-{what}-{}-{n}", std::process::id()));
+            let mut b = std::fs::DirBuilder::new();
+            #[cfg(unix)]
+            std::os::unix::fs::DirBuilderExt::mode(&mut b, 0o700);
+            match b.create(&path) {
+                Ok(()) => return Ok(WorkDir { path }),
+                Err(e) if e.kind() == std::io::ErrorKind::AlreadyExists => last = Some(e),
+                Err(e) => return Err(e),
+            }
+        }
+        Err(last.unwrap_or_else(|| std::io::Error::other("no free temporary folder name")))
+    }
+
+    pub fn path(&self) -> &Path {
+        &self.path
+    }
+}
+
+impl Drop for WorkDir {
+    fn drop(&mut self) {
+        let _ = std::fs::remove_dir_all(&self.path);
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -171,5 +216,25 @@ mod tests {
             Some((1, 6, 0))
         );
         assert_eq!(parse_version("nothing here"), None);
+    }
+
+    #[test]
+    fn work_dirs_are_fresh_private_and_removed() {
+        let a = WorkDir::new("test").unwrap();
+        let b = WorkDir::new("test").unwrap();
+        assert_ne!(a.path(), b.path());
+        assert!(a.path().is_dir() && std::fs::read_dir(a.path()).unwrap().next().is_none());
+        #[cfg(unix)]
+        {
+            use std::os::unix::fs::PermissionsExt;
+            let mode = std::fs::metadata(a.path()).unwrap().permissions().mode();
+            assert_eq!(mode & 0o077, 0, "{mode:o}");
+        }
+        std::fs::create_dir_all(a.path().join("x/y")).unwrap();
+        std::fs::write(a.path().join("x/y/z.txt"), "z").unwrap();
+        let kept = a.path().to_path_buf();
+        drop(a);
+        assert!(!kept.exists());
+        assert!(b.path().is_dir());
     }
 }

@@ -4,6 +4,7 @@ use super::net::resolve_net;
 use crate::bench::model::{self as model_bench, Framework, ModelBenchConfig};
 use crate::bench::sensors::{self, SensorBenchConfig};
 use crate::bench::traci::{self, Method, TraciBenchConfig};
+use crate::provision::WorkDir;
 use anyhow::Context;
 use clap::{Args, Subcommand};
 use std::process::ExitCode;
@@ -152,7 +153,7 @@ pub fn run(args: BenchArgs) -> anyhow::Result<ExitCode> {
                 stock,
                 ..ModelBenchConfig::default()
             };
-            let dir = tempfile::tempdir().context("creating a temporary directory")?;
+            let dir = WorkDir::new("bench-model").context("creating a temporary directory")?;
             let workdir = match &config_dir {
                 Some(d) => {
                     std::fs::create_dir_all(d)
@@ -243,7 +244,7 @@ pub fn run(args: BenchArgs) -> anyhow::Result<ExitCode> {
                 vehicles,
                 pedestrians,
             };
-            let dir = tempfile::tempdir().context("creating a temporary directory")?;
+            let dir = WorkDir::new("bench-sensors").context("creating a temporary directory")?;
             let rt = tokio::runtime::Builder::new_current_thread()
                 .enable_all()
                 .build()?;
@@ -294,7 +295,7 @@ pub fn run(args: BenchArgs) -> anyhow::Result<ExitCode> {
             cfg.repeats = repeats;
             cfg.seed = seed;
             cfg.sizes = vehicles.iter().map(|&v| (v, (v / 3).max(60))).collect();
-            let dir = tempfile::tempdir().context("creating a temporary directory")?;
+            let dir = WorkDir::new("bench-traci").context("creating a temporary directory")?;
             let rt = tokio::runtime::Builder::new_current_thread()
                 .enable_all()
                 .build()?;

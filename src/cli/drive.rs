@@ -461,7 +461,8 @@ pub fn regress(args: RegressArgs) -> anyhow::Result<ExitCode> {
         .map(|f| Scenario::read(f))
         .collect::<Result<Vec<_>, _>>()?;
     let make = AgentSpec::new(&args.agent, args.model.as_deref(), args.no_creep).factory()?;
-    let work = tempfile::tempdir().context("creating a temporary directory")?;
+    let work =
+        crate::provision::WorkDir::new("regress").context("creating a temporary directory")?;
     let root = crate::provision::project_root();
     let queue =
         std::sync::Mutex::new((0..scenarios.len()).collect::<std::collections::VecDeque<_>>());
