@@ -10,7 +10,7 @@
 //!
 //! | floor | modules |
 //! | --- | --- |
-//! | 0 | [`units`], [`provision`] |
+//! | 0 | [`units`], [`provision`], [`file_error`], [`xml`], [`numeric`] |
 //! | 1 | [`geom`] |
 //! | 2 | [`world`] |
 //! | 3 | [`traci`], [`net`] |
@@ -23,7 +23,11 @@
 //! | 10 | [`bench`](mod@bench) |
 //! | 11 | [`cli`] |
 //!
-//! - [`units`]: unit newtypes; [`provision`]: where the project's files and SUMO live.
+//! - [`units`]: unit newtypes; [`provision`]: where the project's files and SUMO live;
+//!   [`file_error`]: the one error type of every file reader (file:line:col, element,
+//!   attribute, what was expected); [`xml`]: the one XML writer (quick-xml, the
+//!   project's layout); [`numeric`]: FNV-1a, SplitMix64, Box–Muller and the median,
+//!   once for every user.
 //! - [`geom`]: poses, polylines and frame conversions.
 //! - [`world`]: one tick's snapshot (ego, actors as boxes, light states) and SUMO's
 //!   link states.
@@ -67,9 +71,11 @@ pub mod control;
 pub mod dataset;
 pub mod draw;
 pub mod eval;
+pub mod file_error;
 pub mod geom;
 pub mod model;
 pub mod net;
+pub mod numeric;
 pub mod provision;
 pub mod scenario;
 pub mod score;
@@ -79,6 +85,7 @@ pub mod traci;
 pub mod train;
 pub mod units;
 pub mod world;
+pub mod xml;
 
 #[cfg(test)]
 mod layering_tests;

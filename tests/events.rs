@@ -252,23 +252,37 @@ fn bad_scenarios_are_named_by_file_line_kind_and_attribute() {
         parse_scenarios(&text, "bad.xml").unwrap_err().to_string()
     };
     let e = bad(r#"<scenario kind="meteor_strike" at_m="3"/>"#);
-    assert!(e.starts_with("bad.xml:3:1:"), "{e}");
     assert!(
-        e.contains("unknown kind \"meteor_strike\"") && e.contains("red_light_runner"),
+        e.starts_with(
+            "bad.xml:3:1: <scenario kind=\"meteor_strike\">: attribute \"kind\": expected one of"
+        ),
+        "{e}"
+    );
+    assert!(
+        e.contains("found \"meteor_strike\"") && e.contains("red_light_runner"),
         "{e}"
     );
     let e = bad(r#"<scenario kind="red_light_runner" at_m="3" decel="9"/>"#);
     assert!(e.starts_with("bad.xml:3:1:"), "{e}");
-    assert!(e.contains("unknown attribute \"decel\""), "{e}");
+    assert!(
+        e.contains("attribute \"decel\": expected one of the attributes kind, at_m,"),
+        "{e}"
+    );
     let e = bad(r#"<scenario kind="red_light_runner"/>"#);
-    assert!(e.contains("missing attribute \"at_m\""), "{e}");
+    assert!(
+        e.contains("attribute \"at_m\": missing required attribute"),
+        "{e}"
+    );
     let e = bad(r#"<scenario kind="hard_braking_leader" at_m="-4"/>"#);
     assert!(
-        e.contains("at_m=\"-4\" is not a non-negative number"),
+        e.contains("attribute \"at_m\": expected a non-negative number, found \"-4\""),
         "{e}"
     );
     let e = bad(r#"<scenario kind="pedestrian_crossing" at_m="4" side="up"/>"#);
-    assert!(e.contains("side=\"up\""), "{e}");
+    assert!(
+        e.contains("attribute \"side\": expected right or left, found \"up\""),
+        "{e}"
+    );
     let e = parse_scenarios("<nope/>", "x.xml").unwrap_err().to_string();
     assert!(e.starts_with("x.xml:1:1:") && e.contains("<nope>"), "{e}");
 }

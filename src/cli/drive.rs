@@ -418,7 +418,8 @@ pub fn regress(args: RegressArgs) -> anyhow::Result<ExitCode> {
         model: args.model.clone(),
         creep: !args.no_creep,
     })?;
-    let work = tempfile::tempdir().context("creating a temporary directory")?;
+    let work =
+        crate::provision::WorkDir::new("regress").context("creating a temporary directory")?;
     let root = crate::provision::project_root();
     let queue =
         std::sync::Mutex::new((0..scenarios.len()).collect::<std::collections::VecDeque<_>>());

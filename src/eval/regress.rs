@@ -28,13 +28,13 @@
 
 use super::batch::{run_batch, BatchConfig};
 use crate::agent::Agent;
+use crate::file_error::{self, line_col, FileError, ParseError, Problem};
 use crate::scenario::events::{EventKind, ScenarioSpec};
 use crate::scenario::{Coords, RouteFile};
 use crate::score::{InfractionKind, RouteRecord};
 use crate::sim::TrafficConfig;
 use serde::Deserialize;
 use std::collections::BTreeMap;
-use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
 /// One scenario file.
@@ -76,7 +76,8 @@ pub struct TrafficSpec {
 #[derive(Clone, Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct EventSpec {
-    pub kind: String,
+    /// With its place in the file, for the message when it names no kind.
+    pub kind: toml::Spanned<String>,
     pub at_m: f64,
 }
 
@@ -102,18 +103,9 @@ pub struct Expect {
 /// A scenario that cannot be used.
 #[derive(Debug, thiserror::Error)]
 pub enum RegressError {
-    #[error("cannot read {path}")]
-    Io {
-        path: String,
-        source: std::io::Error,
-    },
-    #[error("{path}:{line}:{col}: {msg}")]
-    Invalid {
-        path: String,
-        line: usize,
-        col: usize,
-        msg: String,
-    },
+    /// The scenario file (or the route file it names) cannot be read or is malformed.
+    #[error(transparent)]
+    File(#[from] FileError),
     #[error("{path}: {msg}")]
     Bad { path: String, msg: String },
     #[error("{path}")]
@@ -126,34 +118,32 @@ pub enum RegressError {
 impl Scenario {
     /// Read and check a scenario file.
     pub fn read(path: &Path) -> Result<Scenario, RegressError> {
-        let text = std::fs::read_to_string(path).map_err(|source| RegressError::Io {
-            path: path.display().to_string(),
-            source,
-        })?;
+        let text = file_error::read_to_string(path)?;
+        let at = |offset: usize, problem: Problem| {
+            FileError::from(ParseError::new(path, line_col(&text, offset), problem))
+        };
         let mut s: Scenario = toml::from_str(&text).map_err(|e| {
-            let (line, col) = e.span().map(|r| line_col(&text, r.start)).unwrap_or((1, 1));
-            RegressError::Invalid {
-                path: path.display().to_string(),
-                line,
-                col,
-                msg: e.message().to_string(),
-            }
+            let offset = e.span().map_or(0, |r| r.start);
+            at(offset, Problem::Toml(e.message().to_string()))
         })?;
         s.path = path.to_path_buf();
         for e in &s.events {
-            if EventKind::from_name(&e.kind).is_none() {
-                return Err(RegressError::Bad {
-                    path: path.display().to_string(),
-                    msg: format!(
-                        "[[event]] kind \"{}\": expected one of {}",
-                        e.kind,
+            if EventKind::from_name(e.kind.get_ref()).is_none() {
+                let problem = Problem::Invalid {
+                    expected: format!(
+                        "one of {}",
                         EventKind::ALL
                             .iter()
                             .map(|k| k.name())
                             .collect::<Vec<_>>()
                             .join(", ")
                     ),
-                });
+                    found: e.kind.get_ref().clone(),
+                };
+                let err = ParseError::new(path, line_col(&text, e.kind.span().start), problem)
+                    .in_element("[[event]]")
+                    .at_attribute("kind");
+                return Err(FileError::from(err).into());
             }
         }
         Ok(s)
@@ -220,26 +210,12 @@ impl Scenario {
     }
 }
 
-fn line_col(text: &str, offset: usize) -> (usize, usize) {
-    let before = &text[..offset.min(text.len())];
-    let line = before.matches('\n').count() + 1;
-    let col = before
-        .rsplit('\n')
-        .next()
-        .map(|l| l.chars().count() + 1)
-        .unwrap_or(1);
-    (line, col)
-}
-
 /// Every `*.toml` under the given files and folders, sorted.
 pub fn collect(paths: &[PathBuf]) -> Result<Vec<PathBuf>, RegressError> {
     let mut out = Vec::new();
     for p in paths {
         if p.is_dir() {
-            let rd = std::fs::read_dir(p).map_err(|source| RegressError::Io {
-                path: p.display().to_string(),
-                source,
-            })?;
+            let rd = std::fs::read_dir(p).map_err(|source| FileError::io(p, source))?;
             let mut v: Vec<PathBuf> = rd
                 .flatten()
                 .map(|e| e.path())
@@ -307,7 +283,9 @@ pub fn run_scenario(
     let specs: Vec<ScenarioSpec> = s
         .events
         .iter()
-        .filter_map(|e| EventKind::from_name(&e.kind).map(|k| ScenarioSpec::new(k, e.at_m)))
+        .filter_map(|e| {
+            EventKind::from_name(e.kind.get_ref()).map(|k| ScenarioSpec::new(k, e.at_m))
+        })
         .collect();
     cfg.events.pinned = BTreeMap::from([(s.route.id.clone(), specs)]);
     let results = run_batch(&cfg, make_agent, &|_, _, _, _| {}).map_err(|e| RegressError::Run {
@@ -328,50 +306,41 @@ pub fn run_scenario(
     })
 }
 
-/// JUnit XML for a set of outcomes (one `<testcase>` per scenario).
+/// JUnit XML for a set of outcomes: one `<testsuite>` with a `<testcase>` per scenario
+/// (classname: the scenario file, name: its `name`), a failed assertion as a
+/// `<failure>` whose message lists them and whose text gives the route's scores.
 pub fn junit_xml(outcomes: &[Outcome]) -> String {
-    let esc = |s: &str| {
-        s.replace('&', "&amp;")
-            .replace('<', "&lt;")
-            .replace('>', "&gt;")
-            .replace('"', "&quot;")
-    };
-    let failed = outcomes.iter().filter(|o| !o.failures.is_empty()).count();
-    let total: f64 = outcomes.iter().map(|o| o.wall_s).sum();
-    let mut x = String::from("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
-    let _ = writeln!(
-        x,
-        "<testsuite name=\"tat-sumo regress\" tests=\"{}\" failures=\"{failed}\" errors=\"0\" time=\"{total:.3}\">",
-        outcomes.len()
-    );
+    use quick_junit::{NonSuccessKind, Report, TestCase, TestCaseStatus, TestSuite};
+    let secs = |s: f64| std::time::Duration::try_from_secs_f64(s).unwrap_or_default();
+    let mut suite = TestSuite::new("tat-sumo regress");
     for o in outcomes {
         let r = &o.record;
-        let _ = writeln!(
-            x,
-            "  <testcase classname=\"{}\" name=\"{}\" time=\"{:.3}\">",
-            esc(&o.scenario.path.display().to_string()),
-            esc(&o.scenario.name),
-            o.wall_s
-        );
-        if !o.failures.is_empty() {
-            let _ = writeln!(
-                x,
-                "    <failure message=\"{}\">{}</failure>",
-                esc(&o.failures.join("; ")),
-                esc(&format!(
-                    "status {} DS {:.2} RC {:.2} IS {:.3}, game time {:.1} s",
-                    r.status.as_str(),
-                    r.scores.score_composed.0,
-                    r.scores.score_route.0,
-                    r.scores.score_penalty.0,
-                    r.meta.duration_game
-                ))
-            );
-        }
-        x.push_str("  </testcase>\n");
+        let status = if o.failures.is_empty() {
+            TestCaseStatus::success()
+        } else {
+            let mut st = TestCaseStatus::non_success(NonSuccessKind::Failure);
+            st.set_message(o.failures.join("; "));
+            st.set_description(format!(
+                "status {} DS {:.2} RC {:.2} IS {:.3}, game time {:.1} s",
+                r.status.as_str(),
+                r.scores.score_composed.0,
+                r.scores.score_route.0,
+                r.scores.score_penalty.0,
+                r.meta.duration_game
+            ));
+            st
+        };
+        let mut case = TestCase::new(o.scenario.name.as_str(), status);
+        case.set_classname(o.scenario.path.display().to_string());
+        case.set_time(secs(o.wall_s));
+        suite.add_test_case(case);
     }
-    x.push_str("</testsuite>\n");
-    x
+    suite.set_time(secs(outcomes.iter().map(|o| o.wall_s).sum()));
+    let mut report = Report::new("tat-sumo regress");
+    report.set_time(suite.time.unwrap_or_default());
+    report.add_test_suite(suite);
+    // Serialising into memory fails only on I/O, which a Vec never has.
+    report.to_string().unwrap_or_default()
 }
 
 #[cfg(test)]
@@ -408,5 +377,84 @@ mod tests {
             e.contains("meteor") && e.contains("pedestrian_crossing"),
             "{e}"
         );
+        assert!(
+            e.contains("ev.toml:10:8: [[event]]: attribute \"kind\": expected one of "),
+            "{e}"
+        );
+    }
+
+    #[test]
+    fn every_shipped_scenario_reads() {
+        let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests");
+        let files = collect(&[root.join("scenarios"), root.join("scenarios-tat")]).unwrap();
+        assert!(files.len() >= 10, "{files:?}");
+        for f in files {
+            let s = Scenario::read(&f).unwrap_or_else(|e| panic!("{e}"));
+            for e in &s.events {
+                assert!(EventKind::from_name(e.kind.get_ref()).is_some());
+            }
+        }
+    }
+
+    #[test]
+    fn junit_report_names_each_scenario_and_its_failures() {
+        let record = RouteRecord::from_events(
+            0,
+            "0",
+            &[],
+            crate::units::Percent(100.0),
+            true,
+            None,
+            crate::score::RouteMeta::default(),
+            crate::score::LeaderboardVersion::V1_0,
+        );
+        let d = tempfile::tempdir().unwrap();
+        let mut s = Scenario::read(&write(d.path(), "a&b.toml", GOOD)).unwrap();
+        s.name = "stops <here> & \"there\"".into();
+        let pass = Outcome {
+            scenario: s.clone(),
+            record: record.clone(),
+            failures: vec![],
+            wall_s: 1.25,
+        };
+        let fail = Outcome {
+            failures: vec![
+                "red_light: 1, expected 0".into(),
+                "DS: 3.00, expected >= 80".into(),
+            ],
+            wall_s: 2.5,
+            ..pass.clone()
+        };
+        let x = junit_xml(&[pass, fail]);
+        let doc = roxmltree::Document::parse(&x).unwrap();
+        let suite = doc
+            .descendants()
+            .find(|n| n.has_tag_name("testsuite"))
+            .unwrap();
+        assert_eq!(suite.attribute("tests"), Some("2"));
+        assert_eq!(suite.attribute("failures"), Some("1"));
+        assert_eq!(suite.attribute("errors"), Some("0"));
+        assert_eq!(suite.attribute("time"), Some("3.750"));
+        let cases: Vec<_> = suite
+            .children()
+            .filter(|n| n.has_tag_name("testcase"))
+            .collect();
+        assert_eq!(cases.len(), 2);
+        assert_eq!(cases[0].attribute("name"), Some("stops <here> & \"there\""));
+        assert!(cases[0]
+            .attribute("classname")
+            .unwrap()
+            .ends_with("a&b.toml"));
+        assert_eq!(cases[1].attribute("time"), Some("2.500"));
+        let f = cases[1]
+            .children()
+            .find(|n| n.has_tag_name("failure"))
+            .unwrap();
+        assert_eq!(
+            f.attribute("message"),
+            Some("red_light: 1, expected 0; DS: 3.00, expected >= 80")
+        );
+        assert!(f.text().unwrap().starts_with("status "), "{x}");
+        assert!(!cases[0].children().any(|n| n.is_element()));
     }
 }

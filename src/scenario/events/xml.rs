@@ -4,37 +4,21 @@
 //! form (`20`, `7.5`).
 
 use super::{EventKind, ScenarioSpec, Side};
-use quick_xml::events::{BytesDecl, BytesEnd, BytesStart, BytesText, Event};
-use quick_xml::Writer;
+use crate::file_error::{self, FileError, ParseError, Problem};
+use crate::xml::XmlWriter;
 use std::collections::BTreeMap;
 use std::path::Path;
 
-/// A scenario file (or a route file's `<scenario>` elements) that cannot be used.
-#[derive(Debug, thiserror::Error)]
-pub enum ScenarioError {
-    #[error("cannot read {path}")]
-    Io {
-        path: String,
-        source: std::io::Error,
-    },
-    #[error("{path}:{line}:{col}: {msg}")]
-    Invalid {
-        path: String,
-        line: u32,
-        col: u32,
-        msg: String,
-    },
-}
+/// A scenario file (or a route file's `<scenario>` elements) that cannot be used:
+/// the one error type of every file reader.
+pub type ScenarioError = FileError;
 
 /// The events of each route, by route id (routes without events are absent).
 pub type ScenarioMap = BTreeMap<String, Vec<ScenarioSpec>>;
 
 /// Read the `<scenario>` elements of a route file or a scenario file.
 pub fn read_scenarios(path: &Path) -> Result<ScenarioMap, ScenarioError> {
-    let text = std::fs::read_to_string(path).map_err(|source| ScenarioError::Io {
-        path: path.display().to_string(),
-        source,
-    })?;
+    let text = file_error::read_to_string(path)?;
     parse_scenarios(&text, &path.display().to_string())
 }
 
@@ -52,74 +36,87 @@ pub fn read_scenarios(path: &Path) -> Result<ScenarioMap, ScenarioError> {
 /// </scenarios>
 /// ```
 pub fn parse_scenarios(text: &str, origin: &str) -> Result<ScenarioMap, ScenarioError> {
-    let invalid = |pos: roxmltree::TextPos, msg: String| ScenarioError::Invalid {
-        path: origin.to_string(),
-        line: pos.row,
-        col: pos.col,
-        msg,
+    let doc = roxmltree::Document::parse(text).map_err(|e| ParseError::xml(origin, &e))?;
+    let at_node = |n: roxmltree::Node, problem: Problem| {
+        let p = doc.text_pos_at(n.range().start);
+        ParseError::new(origin, (p.row, p.col), problem)
     };
-    let doc = roxmltree::Document::parse(text)
-        .map_err(|e| invalid(e.pos(), format!("not well-formed XML: {e}")))?;
-    let pos = |n: roxmltree::Node| doc.text_pos_at(n.range().start);
     let root = doc.root_element();
     if !matches!(root.tag_name().name(), "routes" | "scenarios") {
-        return Err(invalid(
-            pos(root),
-            format!(
-                "expected a <routes> or <scenarios> root element, found <{}>",
-                root.tag_name().name()
-            ),
-        ));
+        return Err(at_node(
+            root,
+            Problem::Root {
+                expected: "<routes> or <scenarios>",
+                found: root.tag_name().name().to_string(),
+            },
+        )
+        .into());
     }
     let mut out = ScenarioMap::new();
     for r in root
         .children()
         .filter(|n| n.is_element() && n.has_tag_name("route"))
     {
-        let id = r
-            .attribute("id")
-            .ok_or_else(|| invalid(pos(r), "<route>: missing attribute \"id\"".into()))?;
+        let id = r.attribute("id").ok_or_else(|| {
+            at_node(r, Problem::MissingAttribute)
+                .in_element("<route>")
+                .at_attribute("id")
+        })?;
         for n in r
             .children()
             .filter(|n| n.is_element() && n.has_tag_name("scenario"))
         {
-            let at = pos(n);
-            let kind_name = n
-                .attribute("kind")
-                .ok_or_else(|| invalid(at, "<scenario>: missing attribute \"kind\"".to_string()))?;
+            let kind_name = n.attribute("kind").ok_or_else(|| {
+                at_node(n, Problem::MissingAttribute)
+                    .in_element("<scenario>")
+                    .at_attribute("kind")
+            })?;
+            let element = format!("<scenario kind=\"{kind_name}\">");
+            // What is wrong with attribute `name` of this element.
+            let bad = |name: &str, problem: Problem| -> FileError {
+                at_node(n, problem)
+                    .in_element(element.clone())
+                    .at_attribute(name)
+                    .into()
+            };
+            let invalid = |name: &str, expected: &str, found: &str| {
+                bad(
+                    name,
+                    Problem::Invalid {
+                        expected: expected.to_string(),
+                        found: found.to_string(),
+                    },
+                )
+            };
             let kind = EventKind::from_name(kind_name).ok_or_else(|| {
                 invalid(
-                    at,
-                    format!(
-                        "<scenario>: unknown kind \"{kind_name}\" (expected one of {})",
-                        EventKind::ALL.map(|k| k.name()).join(", ")
-                    ),
+                    "kind",
+                    &format!("one of {}", EventKind::ALL.map(|k| k.name()).join(", ")),
+                    kind_name,
                 )
             })?;
             let mut spec = ScenarioSpec::new(kind, f64::NAN);
             for a in n.attributes() {
                 let (name, v) = (a.name(), a.value());
-                let num = || -> Result<f64, ScenarioError> {
+                let num = || -> Result<f64, FileError> {
                     match v.trim().parse::<f64>() {
                         Ok(x) if x.is_finite() && x >= 0.0 => Ok(x),
-                        _ => Err(invalid(
-                            at,
-                            format!(
-                                "<scenario kind=\"{kind_name}\">: attribute {name}=\"{v}\" is not a non-negative number"
-                            ),
-                        )),
+                        _ => Err(invalid(name, "a non-negative number", v)),
                     }
                 };
                 match name {
                     "kind" => {}
                     "at_m" => spec.trigger_s = num()?,
                     _ if !kind.attributes().contains(&name) => {
-                        return Err(invalid(
-                            at,
-                            format!(
-                                "<scenario kind=\"{kind_name}\">: unknown attribute \"{name}\" (expected at_m, {})",
-                                kind.attributes().join(", ")
-                            ),
+                        return Err(bad(
+                            name,
+                            Problem::Invalid {
+                                expected: format!(
+                                    "one of the attributes kind, at_m, {}",
+                                    kind.attributes().join(", ")
+                                ),
+                                found: name.to_string(),
+                            },
                         ))
                     }
                     "ahead_m" => spec.params.ahead_m = num()?,
@@ -129,42 +126,29 @@ pub fn parse_scenarios(text: &str, origin: &str) -> Result<ScenarioMap, Scenario
                     "decel" => {
                         spec.params.decel = num()?;
                         if spec.params.decel <= 0.0 {
-                            return Err(invalid(
-                                at,
-                                format!("<scenario kind=\"{kind_name}\">: decel must be > 0"),
-                            ));
+                            return Err(invalid(name, "a positive number", v));
                         }
                     }
                     "hold_s" => spec.params.hold_s = num()?,
                     "headway_s" => spec.params.headway_s = num()?,
                     "count" => {
-                        spec.params.count = v.trim().parse().map_err(|_| {
-                            invalid(
-                                at,
-                                format!("<scenario kind=\"{kind_name}\">: count=\"{v}\" is not a whole number"),
-                            )
-                        })?
+                        spec.params.count = v
+                            .trim()
+                            .parse()
+                            .map_err(|_| invalid(name, "a whole number", v))?
                     }
                     "side" => {
                         spec.params.side = match v {
                             "right" => Side::Right,
                             "left" => Side::Left,
-                            _ => {
-                                return Err(invalid(
-                                    at,
-                                    format!("<scenario kind=\"{kind_name}\">: side=\"{v}\" (expected right or left)"),
-                                ))
-                            }
+                            _ => return Err(invalid(name, "right or left", v)),
                         }
                     }
                     _ => unreachable!("every listed attribute is handled"),
                 }
             }
             if spec.trigger_s.is_nan() {
-                return Err(invalid(
-                    at,
-                    format!("<scenario kind=\"{kind_name}\">: missing attribute \"at_m\""),
-                ));
+                return Err(bad("at_m", Problem::MissingAttribute));
             }
             out.entry(id.to_string()).or_default().push(spec);
         }
@@ -180,43 +164,33 @@ pub fn parse_scenarios(text: &str, origin: &str) -> Result<ScenarioMap, Scenario
 /// with no events), its events one per line; two spaces of indent per level, a newline
 /// at the end.
 pub fn scenarios_xml(map: &ScenarioMap) -> String {
-    let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
-    write(
-        &mut w,
-        Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)),
-    );
-    write(&mut w, Event::Start(BytesStart::new("scenarios")));
+    let mut w = XmlWriter::new();
+    w.start("scenarios", &[]);
     for (id, specs) in map {
-        write(
-            &mut w,
-            Event::Start(BytesStart::new("route").with_attributes([("id", id.as_str())])),
-        );
+        w.start("route", &[("id", id.clone())]);
         for sp in specs {
-            write(&mut w, Event::Empty(spec_element(sp)));
+            w.empty("scenario", &spec_attributes(sp));
         }
-        write(&mut w, Event::End(BytesEnd::new("route")));
+        w.end("route");
     }
-    write(&mut w, Event::End(BytesEnd::new("scenarios")));
-    // The last newline is text, not indentation.
-    write(&mut w, Event::Text(BytesText::new("\n")));
-    into_string(w)
+    w.end("scenarios");
+    w.finish()
 }
 
 /// The `<scenario .../>` element of one spec (only its kind's attributes, in the
 /// kind's order), on its own.
 pub(super) fn spec_xml(spec: &ScenarioSpec) -> String {
-    let mut w = Writer::new(Vec::new());
-    write(&mut w, Event::Empty(spec_element(spec)));
-    into_string(w)
+    crate::xml::empty_element("scenario", &spec_attributes(spec))
 }
 
-fn spec_element(spec: &ScenarioSpec) -> BytesStart<'static> {
+fn spec_attributes(spec: &ScenarioSpec) -> Vec<(&'static str, String)> {
     let p = &spec.params;
-    let mut e = BytesStart::new("scenario");
-    e.push_attribute(("kind", spec.kind.name()));
-    e.push_attribute(("at_m", fmt_num(spec.trigger_s).as_str()));
-    for a in spec.kind.attributes() {
-        let v = match *a {
+    let mut out = vec![
+        ("kind", spec.kind.name().to_string()),
+        ("at_m", fmt_num(spec.trigger_s)),
+    ];
+    for &a in spec.kind.attributes() {
+        let v = match a {
             "ahead_m" => fmt_num(p.ahead_m),
             "speed" => fmt_num(p.speed),
             "lead_s" => fmt_num(p.lead_s),
@@ -228,24 +202,15 @@ fn spec_element(spec: &ScenarioSpec) -> BytesStart<'static> {
             "headway_s" => fmt_num(p.headway_s),
             _ => continue,
         };
-        e.push_attribute((*a, v.as_str()));
+        out.push((a, v));
     }
-    e
+    out
 }
 
 /// Rounded to 3 decimals, in Rust's shortest form.
 fn fmt_num(v: f64) -> String {
     let r = (v * 1000.0).round() / 1000.0;
     format!("{r}")
-}
-
-fn write(w: &mut Writer<Vec<u8>>, event: Event<'_>) {
-    w.write_event(event)
-        .expect("writing XML to memory does not fail");
-}
-
-fn into_string(w: Writer<Vec<u8>>) -> String {
-    String::from_utf8(w.into_inner()).expect("quick-xml writes the UTF-8 it is given")
 }
 
 #[cfg(test)]
