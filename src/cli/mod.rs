@@ -2,10 +2,14 @@
 //! config before any work starts. Nothing else lives here.
 
 pub mod bench;
-pub mod data;
+pub mod collect;
+pub mod dataset;
 pub mod drive;
+pub mod eval;
 pub mod net;
+pub mod regress;
 pub mod routes;
+pub mod run;
 pub mod train;
 
 use clap::{Parser, Subcommand};
@@ -22,17 +26,17 @@ pub struct Cli {
 #[derive(Debug, Subcommand)]
 pub enum Command {
     /// Drive one route and score it (default: the first of `routes/<net>_short.xml`).
-    Run(drive::RunArgs),
+    Run(run::RunArgs),
     /// Drive a route set with N SUMO instances in parallel; resumable, shardable.
-    Eval(drive::EvalArgs),
+    Eval(eval::EvalArgs),
     /// Join shard outputs into one results.json.
-    Merge(drive::MergeArgs),
+    Merge(eval::MergeArgs),
     /// Run scenario files with expected outcomes; exit 1 on any failed expectation.
-    Regress(drive::RegressArgs),
+    Regress(regress::RegressArgs),
     /// The expert drives route files; its frames are logged for training.
-    Collect(data::CollectArgs),
+    Collect(collect::CollectArgs),
     /// Logged datasets: re-create a frame's sensors (`dataset render`, `dataset verify`), count (`dataset stats`).
-    Dataset(data::DatasetArgs),
+    Dataset(dataset::DatasetArgs),
     /// Train a driving model (TAT, GRU, CILRS) on collected datasets.
     Train(train::TrainArgs),
     /// Trained model directories: `model export` (f16 weights, for shipping).
@@ -64,12 +68,12 @@ pub(crate) fn finite_non_negative(s: &str) -> Result<f64, String> {
 /// Run one parsed command line.
 pub fn run(cli: Cli) -> anyhow::Result<ExitCode> {
     match cli.command {
-        Command::Run(args) => drive::run(args),
-        Command::Eval(args) => drive::eval(args),
-        Command::Merge(args) => drive::merge_dirs(args),
-        Command::Regress(args) => drive::regress(args),
-        Command::Collect(args) => data::collect(args),
-        Command::Dataset(args) => data::dataset(args),
+        Command::Run(args) => run::run(args),
+        Command::Eval(args) => eval::eval(args),
+        Command::Merge(args) => eval::merge_dirs(args),
+        Command::Regress(args) => regress::regress(args),
+        Command::Collect(args) => collect::collect(args),
+        Command::Dataset(args) => dataset::dataset(args),
         Command::Train(args) => train::run(args),
         Command::Model(args) => train::model(args),
         Command::Net(args) => net::run(args),
