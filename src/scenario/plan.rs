@@ -250,7 +250,9 @@ pub fn plan_route(
     // that runs the machine out of memory.
     let spacing = opts.spacing_m.max(MIN_SPACING_M);
     let driven: f64 = steps.iter().map(|st| (st.to - st.from).max(0.0)).sum();
-    if !(driven / spacing <= MAX_DENSE_POINTS as f64) {
+    // (A NaN length is too long as well.)
+    let fits = driven / spacing <= MAX_DENSE_POINTS as f64;
+    if !fits {
         return Err(PlanError::TooLong {
             route: spec.id.clone(),
             length: driven,

@@ -2,13 +2,18 @@
 //! into the `KinematicBicycle`, on real tat-sumo towns, with scripted actors and
 //! light states (no SUMO).
 
+use super::profile::Rule;
 use super::*;
 use crate::control::{EgoState, KinematicBicycle};
 use crate::geom::PolyLine;
+use crate::geom::{Point2, Pose2, Vector2};
+use crate::net::{Direction, EdgeFunction, Net};
 use crate::scenario::route_planner::{sparse_plan, PlanPoint, RoadOption};
+use crate::scenario::PlannedRoute;
 use crate::scenario::{plan_route, Coords, PlanOptions, RouteFile};
 use crate::units::{MetersPerSecond, Seconds};
 use crate::world::{box_corners, Actor, Ego};
+use crate::world::{ActorKind, World};
 use std::collections::BTreeMap;
 use std::path::Path;
 use std::sync::OnceLock;
