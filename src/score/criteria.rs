@@ -56,7 +56,7 @@ use super::record::{RouteMeta, RouteRecord, RouteStatus};
 use crate::geom::{crosses_forward, point_in_polygon, polygons_overlap, Aabb, Point2, Vector2};
 use crate::net::{ConnectionId, EdgeFunction, Lane, LaneId, Net, TlsId, VClass};
 use crate::scenario::PlannedRoute;
-use crate::units::{Meters, Percent, Seconds};
+use crate::units::{Meters, MetersPerSecond, Percent, Seconds};
 use crate::world::{ActorKind, LinkState, World};
 use std::collections::BTreeSet;
 
@@ -64,24 +64,24 @@ use std::collections::BTreeSet;
 /// Route points checked past the current one each tick (RouteCompletionTest).
 pub const WINDOWS_SIZE: usize = 2;
 /// The ego must be this close to the last route point to complete it, metres.
-pub const DISTANCE_THRESHOLD: f64 = 10.0;
+pub const DISTANCE_THRESHOLD: Meters = Meters(10.0);
 /// Route completion above which reaching the end completes the route, percent.
-pub const COMPLETION_THRESHOLD_PCT: f64 = 99.0;
+pub const COMPLETION_THRESHOLD_PCT: Percent = Percent(99.0);
 
 // CollisionTest
 /// A hit on the same actor id within this time is ignored, seconds.
-pub const MAX_ID_TIME: f64 = 5.0;
+pub const MAX_ID_TIME: Seconds = Seconds(5.0);
 /// A hit within this distance of a registered collision is ignored, metres.
-pub const MIN_AREA_OF_COLLISION: f64 = 3.0;
+pub const MIN_AREA_OF_COLLISION: Meters = Meters(3.0);
 /// Registered collision locations are forgotten beyond this distance, metres.
-pub const MAX_AREA_OF_COLLISION: f64 = 5.0;
+pub const MAX_AREA_OF_COLLISION: Meters = Meters(5.0);
 /// How far an ego corner may stick out of the paved road before it hits the
 /// layout (a SUMO stand-in, see the module docs), metres.
-pub const LAYOUT_MARGIN: f64 = 0.5;
+pub const LAYOUT_MARGIN: Meters = Meters(0.5);
 
 // OutsideRouteLanesTest
 /// Distance beyond half the lane width still counted as inside the lane, metres.
-pub const ALLOWED_OUT_DISTANCE: f64 = 1.3;
+pub const ALLOWED_OUT_DISTANCE: Meters = Meters(1.3);
 /// Heading against the lane beyond this after a junction is the wrong lane, degrees.
 pub const MAX_ALLOWED_VEHICLE_ANGLE: f64 = 120.0;
 /// A change of lane direction beyond this between ticks toggles the wrong lane, degrees.
@@ -91,40 +91,40 @@ pub const OUTSIDE_LANES_WINDOWS_SIZE: usize = 3;
 
 // InRouteTest
 /// Farther than this from the route ends it at once (`offroad_max`), metres.
-pub const OFFROAD_MAX: f64 = 30.0;
+pub const OFFROAD_MAX: Meters = Meters(30.0);
 /// Beyond this the advanced route counts as driven off route (`offroad_min`), metres.
-pub const OFFROAD_MIN: f64 = OFFROAD_MAX / 2.0;
+pub const OFFROAD_MIN: Meters = Meters(OFFROAD_MAX.0 / 2.0);
 /// Off-route share of the route that ends it, percent.
-pub const MAX_ROUTE_PERCENTAGE: f64 = 30.0;
+pub const MAX_ROUTE_PERCENTAGE: Percent = Percent(30.0);
 /// Route points checked past the current one each tick (InRouteTest).
 pub const IN_ROUTE_WINDOWS_SIZE: usize = 5;
 
 // ActorSpeedAboveThresholdTest, RunningStopTest
 /// Below this speed the ego is stopped, m/s.
-pub const SPEED_THRESHOLD: f64 = 0.1;
+pub const SPEED_THRESHOLD: MetersPerSecond = MetersPerSecond(0.1);
 /// Stopped longer than this is blocked, seconds.
-pub const BELOW_THRESHOLD_MAX_TIME: f64 = 180.0;
+pub const BELOW_THRESHOLD_MAX_TIME: Seconds = Seconds(180.0);
 /// Lane waypoints looked ahead for a stop sign (RunningStopTest).
 pub const STOP_WAYPOINTS_AHEAD: usize = 20;
 /// Spacing of those waypoints, metres.
-pub const WAYPOINT_STEP: f64 = 1.0;
+pub const WAYPOINT_STEP: Meters = Meters(1.0);
 /// Length of a stop sign's trigger area at the end of its lane (SUMO stand-in for
 /// CARLA's trigger volume), metres.
-pub const STOP_TRIGGER_LENGTH: f64 = 4.0;
+pub const STOP_TRIGGER_LENGTH: Meters = Meters(4.0);
 
 // Red light (SUMO stand-in)
 /// Where the link taken through a junction is looked for, metres ahead of the bumper.
-pub const RED_LIGHT_LOOKAHEAD: f64 = 3.0;
+pub const RED_LIGHT_LOOKAHEAD: Meters = Meters(3.0);
 
 // Route timeout (route_scenario.py)
 /// Seconds of game time given per metre of dense route.
 pub const SECONDS_GIVEN_PER_METERS: f64 = 0.8;
 /// Seconds of game time given on top.
-pub const INITIAL_SECONDS_DELAY: f64 = 5.0;
+pub const INITIAL_SECONDS_DELAY: Seconds = Seconds(5.0);
 
 /// The route timeout of a dense route of `length`: `int(0.8 · length + 5)` seconds.
 pub fn route_timeout(length: Meters) -> Seconds {
-    Seconds((SECONDS_GIVEN_PER_METERS * length.0 + INITIAL_SECONDS_DELAY).trunc())
+    Seconds((SECONDS_GIVEN_PER_METERS * length.0 + INITIAL_SECONDS_DELAY.0).trunc())
 }
 
 fn ego_location(world: &World) -> [f64; 3] {
@@ -184,7 +184,8 @@ impl RouteCompletion {
             }
         }
         let target = pts[pts.len() - 1].p;
-        if self.percentage > COMPLETION_THRESHOLD_PCT && (loc - target).norm() < DISTANCE_THRESHOLD
+        if self.percentage > COMPLETION_THRESHOLD_PCT.0
+            && (loc - target).norm() < DISTANCE_THRESHOLD.0
         {
             self.completed = true;
             self.percentage = 100.0;
@@ -321,7 +322,7 @@ impl Collisions {
         }
         let mut worst = Ground::Road;
         for c in ego {
-            match self.paved.ground(net, c, LAYOUT_MARGIN) {
+            match self.paved.ground(net, c, LAYOUT_MARGIN.0) {
                 Ground::Road => {}
                 Ground::Curb => {
                     if worst == Ground::Road {
@@ -358,7 +359,7 @@ impl Collisions {
             if self
                 .registered
                 .iter()
-                .any(|r| (loc - r).norm() <= MIN_AREA_OF_COLLISION)
+                .any(|r| (loc - r).norm() <= MIN_AREA_OF_COLLISION.0)
             {
                 continue;
             }
@@ -382,9 +383,9 @@ impl Collisions {
 
         // update(): forget far collisions and, after MAX_ID_TIME, the last id.
         self.registered
-            .retain(|r| (loc - r).norm() <= MAX_AREA_OF_COLLISION);
+            .retain(|r| (loc - r).norm() <= MAX_AREA_OF_COLLISION.0);
         if let (Some(_), Some(t)) = (&self.last_id, self.collision_time) {
-            if world.time.0 - t > MAX_ID_TIME {
+            if world.time.0 - t > MAX_ID_TIME.0 {
                 self.last_id = None;
             }
         }
@@ -465,7 +466,7 @@ impl RedLights {
             {
                 continue;
             }
-            let conn = self.link_taken(net, line, front + fwd * RED_LIGHT_LOOKAHEAD);
+            let conn = self.link_taken(net, line, front + fwd * RED_LIGHT_LOOKAHEAD.0);
             let c = net.connection(conn);
             let (Some(tls), Some(index)) = (c.tls, c.link_index) else {
                 continue;
@@ -570,7 +571,7 @@ impl StopSigns {
         let a = &self.approaches[i];
         let lane = net.lane(a.lane);
         let p = world.ego.pose.position();
-        let reach = STOP_TRIGGER_LENGTH + STOP_WAYPOINTS_AHEAD as f64 * WAYPOINT_STEP;
+        let reach = STOP_TRIGGER_LENGTH.0 + STOP_WAYPOINTS_AHEAD as f64 * WAYPOINT_STEP.0;
         if (p - a.end).norm() > reach + lane.width.0 {
             return StopZone::Outside;
         }
@@ -580,7 +581,7 @@ impl StopSigns {
             return StopZone::Outside;
         }
         let to_end = lane.shape.length() - lane.shape_s(lp.s);
-        if to_end <= STOP_TRIGGER_LENGTH {
+        if to_end <= STOP_TRIGGER_LENGTH.0 {
             StopZone::Trigger
         } else if to_end <= reach {
             StopZone::Influence
@@ -596,7 +597,7 @@ impl StopSigns {
                 (0..self.approaches.len()).find(|&i| self.zone(net, world, i) != StopZone::Outside);
             return None;
         };
-        if !self.stop_completed && world.ego.speed.abs() < SPEED_THRESHOLD {
+        if !self.stop_completed && world.ego.speed.abs() < SPEED_THRESHOLD.0 {
             self.stop_completed = true;
         }
         let zone = self.zone(net, world, t);
@@ -653,7 +654,8 @@ impl OutsideRouteLanes {
             None => self.outside_lane_active = true,
             Some(lp) => {
                 let lane = net.lane(lp.lane);
-                self.outside_lane_active = lp.distance > lane.width.0 / 2.0 + ALLOWED_OUT_DISTANCE;
+                self.outside_lane_active =
+                    lp.distance > lane.width.0 / 2.0 + ALLOWED_OUT_DISTANCE.0;
                 let in_junction = net.edge(lane.edge).function == EdgeFunction::Internal;
                 let yaw_wp = lane.shape.yaw_at(lane.shape_s(lp.s)).to_degrees();
                 let (pre_junction, pre_yaw) = self.pre.unwrap_or((in_junction, yaw_wp));
@@ -766,16 +768,16 @@ impl InRoute {
             }
         }
         let mut off_route = true;
-        if shortest < OFFROAD_MAX {
+        if shortest < OFFROAD_MAX.0 {
             off_route = false;
-            self.in_safe_route = shortest < OFFROAD_MIN;
+            self.in_safe_route = shortest < OFFROAD_MIN.0;
         }
         if self.current != closest {
             let advanced = pts[closest].s - pts[self.current].s;
             if !self.in_safe_route {
                 self.out_route_distance += advanced;
                 let total = pts[pts.len() - 1].s;
-                if total > 0.0 && 100.0 * self.out_route_distance / total > MAX_ROUTE_PERCENTAGE {
+                if total > 0.0 && 100.0 * self.out_route_distance / total > MAX_ROUTE_PERCENTAGE.0 {
                     off_route = true;
                 }
             }
@@ -809,8 +811,8 @@ impl Blocked {
             return None;
         }
         match self.time_last_valid_state {
-            Some(t) if world.ego.speed.abs() < SPEED_THRESHOLD => {
-                if world.time.0 - t > BELOW_THRESHOLD_MAX_TIME {
+            Some(t) if world.ego.speed.abs() < SPEED_THRESHOLD.0 => {
+                if world.time.0 - t > BELOW_THRESHOLD_MAX_TIME.0 {
                     self.failed = true;
                     let location = ego_location(world);
                     return Some(infraction(
