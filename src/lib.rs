@@ -28,7 +28,7 @@
 //!   attribute, what was expected); [`xml`]: the one XML writer (quick-xml, the
 //!   project's layout); [`numeric`]: FNV-1a, SplitMix64, Box–Muller and the median,
 //!   once for every user.
-//! - [`geom`]: poses, polylines and frame conversions.
+//! - [`geom`]: poses, polylines, polygons and frame conversions.
 //! - [`world`]: one tick's snapshot (ego, actors as boxes, light states) and SUMO's
 //!   link states.
 //! - [`traci`]: the TraCI wire codec, an async connection, domains, subscriptions,
@@ -40,7 +40,8 @@
 //!   scripted events as data (one file per kind; their commands as plain data).
 //! - [`control`]: Transfuser's PID waypoint controller; the kinematic bicycle model.
 //! - [`model`]: the driving models in candle (ResNet trunks, Transfuser fusion, the TAT
-//!   decoder, GRU and CILRS baselines), their configs and safetensors I/O.
+//!   decoder, GRU and CILRS baselines), their configs and safetensors I/O, batch norms
+//!   folded for inference.
 //! - [`sensors`]: the static 3-D scene of a net, ray-cast LiDAR and its BEV
 //!   histogram, the front camera, the sensors an agent asks for.
 //! - [`score`]: leaderboard 1.0 criteria, penalties, scores, results.json and
@@ -50,12 +51,14 @@
 //!   route (the map, the route, the driven path, the infractions), the top-down view,
 //!   recordings of a drive (camera, BEV, top-down PNGs and a GIF), loss curves, PNG
 //!   encoding.
-//! - [`agent`]: the `Agent` trait, the privileged expert, neural agents.
+//! - [`agent`]: the `Agent` trait, the privileged expert, neural agents, and the one
+//!   place agents are built by kind.
 //! - [`train`]: training samples from the logs (sensors re-rendered, augmented).
 //! - [`sim`]: one episode, tick by tick: SUMO, world snapshot, agent, vehicle model,
 //!   criteria; episode observers; the scripted-event runner (events' commands as TraCI
 //!   calls).
-//! - [`eval`]: the batch runner (jobs, resume, shards) and scenario regression.
+//! - [`eval`]: the batch runner (jobs, resume, shards, merge), provenance (what a
+//!   results folder was made from) and scenario regression.
 //! - [`bench`](mod@bench): measured speed beside the alternatives (`tat-sumo bench`).
 //! - [`cli`]: clap commands turning arguments into validated configs.
 //!
