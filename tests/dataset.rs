@@ -204,26 +204,29 @@ fn collected_frames_render_to_the_logged_bytes() {
     // --resume drives nothing again and keeps what was written.
     let file0 = out.join(&ds.index.routes[0].file);
     let before = std::fs::metadata(&file0).unwrap().modified().unwrap();
-    let again = tat_sumo()
-        .args([
-            "collect",
-            "--resume",
-            "--vehicles",
-            "20",
-            "--pedestrians",
-            "10",
-            "--out",
-        ])
-        .arg(&out)
-        .arg("--routes")
-        .arg(&routes)
-        .output()
-        .unwrap();
-    assert!(
-        again.status.success(),
-        "{}",
-        String::from_utf8_lossy(&again.stderr)
-    );
+    let resume = || {
+        let again = tat_sumo()
+            .args([
+                "collect",
+                "--resume",
+                "--vehicles",
+                "20",
+                "--pedestrians",
+                "10",
+                "--out",
+            ])
+            .arg(&out)
+            .arg("--routes")
+            .arg(&routes)
+            .output()
+            .unwrap();
+        assert!(
+            again.status.success(),
+            "{}",
+            String::from_utf8_lossy(&again.stderr)
+        );
+    };
+    resume();
     assert_eq!(
         std::fs::metadata(&file0).unwrap().modified().unwrap(),
         before
@@ -234,26 +237,7 @@ fn collected_frames_render_to_the_logged_bytes() {
     // (before: the route stayed done with 0 frames for good).
     let kept = std::fs::read(&file0).unwrap();
     std::fs::remove_file(&file0).unwrap();
-    let again = tat_sumo()
-        .args([
-            "collect",
-            "--resume",
-            "--vehicles",
-            "20",
-            "--pedestrians",
-            "10",
-            "--out",
-        ])
-        .arg(&out)
-        .arg("--routes")
-        .arg(&routes)
-        .output()
-        .unwrap();
-    assert!(
-        again.status.success(),
-        "{}",
-        String::from_utf8_lossy(&again.stderr)
-    );
+    resume();
     assert_eq!(Dataset::open(&out).unwrap().index, ds.index);
     assert_eq!(
         read_frames(&file0).unwrap(),

@@ -326,6 +326,16 @@ fn sumo_alone(sumo: &SumoInstall, cfg: &TraciBenchConfig, w: &Workload) -> Resul
     Ok(cfg.steps as f64 / (sim_s / rtf))
 }
 
+/// The SUMO every client method runs: the workload's net, demand and seed.
+fn sumo_config(sumo: &SumoInstall, cfg: &TraciBenchConfig, w: &Workload) -> SumoConfig {
+    let mut sc = SumoConfig::new(&cfg.net);
+    sc.routes.push(w.routes.clone());
+    sc.seed = cfg.seed;
+    sc.extra_args = COMMON_ARGS.iter().map(|s| s.to_string()).collect();
+    sc.install = Some(sumo.clone());
+    sc
+}
+
 /// The SUMO of the other methods under this client, stepped with nothing else asked
 /// of it: one `simulationStep` per message, no ego, no subscriptions.
 async fn traci_floor(
@@ -333,12 +343,7 @@ async fn traci_floor(
     cfg: &TraciBenchConfig,
     w: &Workload,
 ) -> Result<f64, BenchError> {
-    let mut sc = SumoConfig::new(&cfg.net);
-    sc.routes.push(w.routes.clone());
-    sc.seed = cfg.seed;
-    sc.extra_args = COMMON_ARGS.iter().map(|s| s.to_string()).collect();
-    sc.install = Some(sumo.clone());
-    let (_proc, mut c) = Sumo::start(&sc).await?;
+    let (_proc, mut c) = Sumo::start(&sumo_config(sumo, cfg, w)).await?;
     // The same first step as the ego methods take before their clock starts.
     c.step().await?;
     let t0 = Instant::now();
@@ -356,12 +361,7 @@ async fn tat_sumo(
     cfg: &TraciBenchConfig,
     w: &Workload,
 ) -> Result<(f64, Observed), BenchError> {
-    let mut sc = SumoConfig::new(&cfg.net);
-    sc.routes.push(w.routes.clone());
-    sc.seed = cfg.seed;
-    sc.extra_args = COMMON_ARGS.iter().map(|s| s.to_string()).collect();
-    sc.install = Some(sumo.clone());
-    let (_proc, mut c) = Sumo::start(&sc).await?;
+    let (_proc, mut c) = Sumo::start(&sumo_config(sumo, cfg, w)).await?;
     // The closed loop's own steps (sim::EgoLink): insert, lights, place, context.
     let ego = EgoLink {
         id: "ego".to_string(),

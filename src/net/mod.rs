@@ -43,6 +43,7 @@ pub use route::{EdgeRoute, LaneRoute, RouteOptions, RouteStep, StepKind};
 pub use spatial::LanePosition;
 pub use vclass::{admits, VClass, VClassSet};
 
+use crate::file_error::FileError;
 use crate::geom::{Point2, PolyLine};
 use crate::units::{Meters, MetersPerSecond, Seconds};
 use crate::world::LinkState;
@@ -316,10 +317,7 @@ impl Net {
     /// Read a `.net.xml`, or a gzipped `.net.xml.gz` (told apart by content).
     pub fn from_file(path: impl AsRef<Path>) -> Result<Net, NetError> {
         let path = path.as_ref();
-        let io = |source| NetError::Io {
-            path: path.to_path_buf(),
-            source,
-        };
+        let io = |source| NetError::from(FileError::io(path, source));
         let bytes = std::fs::read(path).map_err(io)?;
         let text = if bytes.starts_with(&[0x1f, 0x8b]) {
             let mut s = String::new();
