@@ -393,6 +393,29 @@ fn crawling_runs_out_of_time() {
     assert!(r.scores.score_route.0 > 0.0 && r.scores.score_route.0 < 100.0);
 }
 
+/// A scripted event that never happens fails its scenario: an agent that stands still
+/// never reaches the event's trigger (before: the scenario passed with the event
+/// never run).
+#[test]
+fn regress_fails_a_scenario_whose_event_never_happened() {
+    use tat_sumo::eval::regress::{run_scenario, Scenario};
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("stand.toml");
+    std::fs::write(
+        &path,
+        "name = \"stand\"\nnet = \"town05\"\n[route]\nfile = \"routes/town05_short.xml\"\nid = \"0\"\n[expect]\nred_light = 0\n[[event]]\nkind = \"pedestrian_crossing\"\nat_m = 20\n",
+    )
+    .unwrap();
+    let s = Scenario::read(&path).unwrap();
+    let stand = || Box::new(Blind::new(0.0)) as Box<dyn Agent>;
+    let o = run_scenario(&s, &root(), &stand, &dir.path().join("run")).unwrap();
+    assert_eq!(
+        o.failures,
+        vec!["event pedestrian_crossing at 20 m: did not happen (Pending)".to_string()],
+        "red_light = 0 holds; only the event fails it"
+    );
+}
+
 /// The regression suite catches a broken agent: the blind agent (which ignores the
 /// lights) fails the traffic-light scenario, and the JUnit XML says why.
 #[test]

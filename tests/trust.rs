@@ -282,3 +282,72 @@ fn a_model_whose_rig_does_not_match_its_config_is_refused() {
     );
     assert!(!out.join("results.json").exists());
 }
+
+const SCENARIO: &str = "name = \"NAME\"\nnet = \"town05\"\n[route]\nfile = \"routes/town05_short.xml\"\nid = \"0\"\n[expect]\nstatus = \"Completed\"\n";
+
+/// Every scenario of a folder is read, its route found and its events placed before
+/// any is driven: one with a missing route file, or an event that cannot be placed,
+/// is an error naming it, at once (before: the others were driven first and their
+/// results and the JUnit file thrown away, or the event never ran and the scenario
+/// passed).
+#[test]
+fn regress_checks_every_scenario_before_driving_any() {
+    let dir = tempfile::tempdir().unwrap();
+    let suite = dir.path().join("suite");
+    std::fs::create_dir(&suite).unwrap();
+    std::fs::write(suite.join("a_good.toml"), SCENARIO.replace("NAME", "good")).unwrap();
+    std::fs::write(
+        suite.join("b_gone.toml"),
+        SCENARIO
+            .replace("NAME", "gone")
+            .replace("town05_short.xml", "town55_short.xml"),
+    )
+    .unwrap();
+    let junit = dir.path().join("junit.xml");
+    let o = tat_sumo(
+        &[
+            "regress",
+            suite.to_str().unwrap(),
+            "--agent",
+            "expert",
+            "--junit",
+            junit.to_str().unwrap(),
+        ],
+        &root(),
+    );
+    assert!(!junit.exists());
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert!(
+        err.contains("b_gone.toml: [route] file") && err.contains("town55_short.xml"),
+        "{err}"
+    );
+    assert!(
+        String::from_utf8_lossy(&o.stdout).is_empty(),
+        "nothing was driven"
+    );
+
+    // Route 0 of town05 short is about 160 m: an event at 5 km cannot be placed, and
+    // that too is found before anything is driven.
+    let far = dir.path().join("far.toml");
+    std::fs::write(
+        &far,
+        SCENARIO.replace("NAME", "far")
+            + "[[event]]\nkind = \"pedestrian_crossing\"\nat_m = 5000\n",
+    )
+    .unwrap();
+    let o = tat_sumo(
+        &["regress", far.to_str().unwrap(), "--agent", "expert"],
+        &root(),
+    );
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert!(
+        err.contains("far.toml: [[event]]: ") && err.contains("past the route's end"),
+        "{err}"
+    );
+    assert!(
+        String::from_utf8_lossy(&o.stdout).is_empty(),
+        "nothing was driven"
+    );
+}

@@ -39,10 +39,16 @@ pub fn regress(args: RegressArgs) -> anyhow::Result<ExitCode> {
         "no scenario files (*.toml) in {:?}",
         args.paths
     );
+    // Every scenario is read and its net and route found before any is driven: one
+    // bad file is an error at once, not after the others ran.
+    let root = crate::provision::project_root();
     let scenarios = files
         .iter()
         .map(|f| Scenario::read(f))
         .collect::<Result<Vec<_>, _>>()?;
+    for s in &scenarios {
+        s.prepare(&root)?;
+    }
     let make = crate::agent::factory(AgentSpec {
         kind: args.agent,
         model: args.model.clone(),
@@ -50,7 +56,6 @@ pub fn regress(args: RegressArgs) -> anyhow::Result<ExitCode> {
     })?;
     let work =
         crate::provision::WorkDir::new("regress").context("creating a temporary directory")?;
-    let root = crate::provision::project_root();
     let queue =
         std::sync::Mutex::new((0..scenarios.len()).collect::<std::collections::VecDeque<_>>());
     let results = std::sync::Mutex::new(Vec::new());
@@ -75,9 +80,15 @@ pub fn regress(args: RegressArgs) -> anyhow::Result<ExitCode> {
     });
     let mut results = results.into_inner().unwrap_or_else(|e| e.into_inner());
     results.sort_by_key(|(i, _)| *i);
+    // A scenario that could not run (SUMO failed) is an error, but the outcomes of
+    // the others are still printed and written.
     let mut outcomes = Vec::new();
+    let mut errors = Vec::new();
     for (_, r) in results {
-        outcomes.push(r?);
+        match r {
+            Ok(o) => outcomes.push(o),
+            Err(e) => errors.push(e),
+        }
     }
     println!(
         "{:<6} {:<48} {:>7} {:>7} {:>8}  details",
@@ -108,6 +119,12 @@ pub fn regress(args: RegressArgs) -> anyhow::Result<ExitCode> {
     if let Some(j) = &args.junit {
         std::fs::write(j, junit_xml(&outcomes))
             .with_context(|| format!("writing {}", j.display()))?;
+    }
+    if let Some(e) = errors.into_iter().next() {
+        return Err(anyhow::Error::new(e).context(format!(
+            "a scenario could not run ({} others ran: results above)",
+            outcomes.len()
+        )));
     }
     Ok(if failed == 0 {
         ExitCode::SUCCESS

@@ -29,10 +29,12 @@
 use super::batch::{run_batch, BatchConfig};
 use crate::agent::Agent;
 use crate::file_error::{self, line_col, FileError, ParseError, Problem};
+use crate::net::Net;
+use crate::scenario::events::place;
 use crate::scenario::events::{EventKind, ScenarioSpec};
-use crate::scenario::{Coords, RouteFile};
-use crate::score::{InfractionKind, RouteRecord};
-use crate::sim::TrafficConfig;
+use crate::scenario::{plan_route, Coords, PlanOptions, RouteFile};
+use crate::score::{InfractionKind, RouteRecord, RouteStatus};
+use crate::sim::{EventState, TrafficConfig};
 use serde::Deserialize;
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -78,17 +80,19 @@ pub struct TrafficSpec {
 pub struct EventSpec {
     /// With its place in the file, for the message when it names no kind.
     pub kind: toml::Spanned<String>,
-    pub at_m: f64,
+    /// Metres along the route where it is set off (with its place in the file).
+    pub at_m: toml::Spanned<f64>,
 }
 
-/// Assertions on the record. Absent ones are not checked.
+/// Assertions on the record. Absent ones are not checked. The values that can be out
+/// of range keep their place in the file, for the message.
 #[derive(Clone, Debug, Default, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Expect {
-    pub status: Option<String>,
-    pub ds_min: Option<f64>,
-    pub rc_min: Option<f64>,
-    pub max_game_time_s: Option<f64>,
+    pub status: Option<toml::Spanned<String>>,
+    pub ds_min: Option<toml::Spanned<f64>>,
+    pub rc_min: Option<toml::Spanned<f64>>,
+    pub max_game_time_s: Option<toml::Spanned<f64>>,
     pub collisions_pedestrian: Option<usize>,
     pub collisions_vehicle: Option<usize>,
     pub collisions_layout: Option<usize>,
@@ -146,7 +150,151 @@ impl Scenario {
                 return Err(FileError::from(err).into());
             }
         }
+        s.check_values(&text)?;
         Ok(s)
+    }
+
+    /// Values that parse but cannot be meant: found now, before anything is driven,
+    /// rather than as a vacuous pass (an event that never runs) or a sure failure
+    /// after the drive.
+    fn check_values(&self, text: &str) -> Result<(), RegressError> {
+        let out_of_range = |span: std::ops::Range<usize>,
+                            table: &str,
+                            key: &str,
+                            expected: &str,
+                            found: String| {
+            let err = ParseError::new(
+                &self.path,
+                line_col(text, span.start),
+                Problem::Invalid {
+                    expected: expected.to_string(),
+                    found,
+                },
+            )
+            .in_element(table.to_string())
+            .at_attribute(key);
+            RegressError::from(FileError::from(err))
+        };
+        for e in &self.events {
+            let v = *e.at_m.get_ref();
+            if !(v.is_finite() && v >= 0.0) {
+                return Err(out_of_range(
+                    e.at_m.span(),
+                    "[[event]]",
+                    "at_m",
+                    "a finite number of metres, at least 0",
+                    v.to_string(),
+                ));
+            }
+        }
+        let x = &self.expect;
+        for (key, v, lo, hi) in [
+            ("ds_min", &x.ds_min, 0.0, 100.0),
+            ("rc_min", &x.rc_min, 0.0, 100.0),
+        ] {
+            if let Some(v) = v {
+                let n = *v.get_ref();
+                if !(lo..=hi).contains(&n) {
+                    return Err(out_of_range(
+                        v.span(),
+                        "[expect]",
+                        key,
+                        "a number from 0 to 100",
+                        n.to_string(),
+                    ));
+                }
+            }
+        }
+        if let Some(v) = &x.max_game_time_s {
+            let n = *v.get_ref();
+            if !(n.is_finite() && n > 0.0) {
+                return Err(out_of_range(
+                    v.span(),
+                    "[expect]",
+                    "max_game_time_s",
+                    "a positive number of seconds",
+                    n.to_string(),
+                ));
+            }
+        }
+        if let Some(v) = &x.status {
+            let st = v.get_ref();
+            if matches!(RouteStatus::parse(st), RouteStatus::Other(_)) {
+                return Err(out_of_range(
+                    v.span(),
+                    "[expect]",
+                    "status",
+                    &format!(
+                        "one of {}",
+                        RouteStatus::KNOWN
+                            .map(|s| format!("{:?}", s.as_str()))
+                            .join(", ")
+                    ),
+                    format!("{st:?}"),
+                ));
+            }
+        }
+        Ok(())
+    }
+
+    /// The net and the one route this scenario drives, resolved against the project
+    /// `root` and read: a missing route file or route id is an error naming the
+    /// scenario, found before any scenario is driven.
+    pub fn prepare(&self, root: &Path) -> Result<Prepared, RegressError> {
+        let bad = |msg: String| RegressError::Bad {
+            path: self.path.display().to_string(),
+            msg,
+        };
+        let net_path = {
+            let p = PathBuf::from(&self.net);
+            if p.exists() || self.net.ends_with(".xml") || self.net.ends_with(".gz") {
+                p
+            } else {
+                root.join("sumo-nets").join(format!("{}.net.xml", self.net))
+            }
+        };
+        if !net_path.is_file() {
+            return Err(bad(format!(
+                "net \"{}\": no such net ({})",
+                self.net,
+                net_path.display()
+            )));
+        }
+        let route_file = if self.route.file.is_absolute() {
+            self.route.file.clone()
+        } else {
+            root.join(&self.route.file)
+        };
+        let mut routes = RouteFile::read(&route_file, Coords::Net)
+            .map_err(|e| bad(format!("[route] file: {e}")))?;
+        routes.routes.retain(|r| r.id == self.route.id);
+        if routes.routes.is_empty() {
+            return Err(bad(format!(
+                "[route] id \"{}\": no such route in {}",
+                self.route.id,
+                route_file.display()
+            )));
+        }
+        // The events must fit the route (a place past its end is an error now, not
+        // after the other scenarios were driven).
+        let net = Net::from_file(&net_path).map_err(|e| bad(e.to_string()))?;
+        let plan = plan_route(&net, &routes.routes[0], &PlanOptions::default())
+            .map_err(|e| bad(format!("[route]: {e}")))?;
+        for spec in self.specs() {
+            place(&net, &plan, &spec).map_err(|e| bad(format!("[[event]]: {e}")))?;
+        }
+        Ok(Prepared { net_path, routes })
+    }
+
+    /// The scripted events as the runner takes them.
+    fn specs(&self) -> Vec<ScenarioSpec> {
+        self.events
+            .iter()
+            .filter_map(|e| {
+                EventKind::from_name(e.kind.get_ref())
+                    .map(|k| ScenarioSpec::new(k, *e.at_m.get_ref()))
+            })
+            .collect()
     }
 
     /// Every failed assertion, as "what: measured, expected".
@@ -154,11 +302,12 @@ impl Scenario {
         let mut bad = Vec::new();
         let e = &self.expect;
         if let Some(st) = &e.status {
+            let st = st.get_ref();
             if r.status.as_str() != st {
                 bad.push(format!("status: {:?}, expected {st:?}", r.status.as_str()));
             }
         }
-        if let Some(m) = e.ds_min {
+        if let Some(m) = e.ds_min.as_ref().map(|v| *v.get_ref()) {
             if r.scores.score_composed.0 < m {
                 bad.push(format!(
                     "DS: {:.2}, expected >= {m}",
@@ -166,7 +315,7 @@ impl Scenario {
                 ));
             }
         }
-        if let Some(m) = e.rc_min {
+        if let Some(m) = e.rc_min.as_ref().map(|v| *v.get_ref()) {
             if r.scores.score_route.0 < m {
                 bad.push(format!(
                     "RC: {:.2}, expected >= {m}",
@@ -174,7 +323,7 @@ impl Scenario {
                 ));
             }
         }
-        if let Some(m) = e.max_game_time_s {
+        if let Some(m) = e.max_game_time_s.as_ref().map(|v| *v.get_ref()) {
             if r.meta.duration_game > m {
                 bad.push(format!(
                     "game time: {:.1} s, expected <= {m} s",
@@ -230,6 +379,14 @@ pub fn collect(paths: &[PathBuf]) -> Result<Vec<PathBuf>, RegressError> {
     Ok(out)
 }
 
+/// A scenario's net and route, read ([`Scenario::prepare`]).
+#[derive(Clone, Debug)]
+pub struct Prepared {
+    pub net_path: PathBuf,
+    /// The route file with only the scenario's route.
+    pub routes: RouteFile,
+}
+
 /// The outcome of one scenario.
 #[derive(Clone, Debug)]
 pub struct Outcome {
@@ -251,28 +408,7 @@ pub fn run_scenario(
         path: s.path.display().to_string(),
         msg,
     };
-    let net_path = {
-        let p = PathBuf::from(&s.net);
-        if p.exists() || s.net.ends_with(".xml") || s.net.ends_with(".gz") {
-            p
-        } else {
-            root.join("sumo-nets").join(format!("{}.net.xml", s.net))
-        }
-    };
-    let route_file = if s.route.file.is_absolute() {
-        s.route.file.clone()
-    } else {
-        root.join(&s.route.file)
-    };
-    let mut routes = RouteFile::read(&route_file, Coords::Net).map_err(|e| bad(e.to_string()))?;
-    routes.routes.retain(|r| r.id == s.route.id);
-    if routes.routes.is_empty() {
-        return Err(bad(format!(
-            "[route] id \"{}\": no such route in {}",
-            s.route.id,
-            route_file.display()
-        )));
-    }
+    let Prepared { net_path, routes } = s.prepare(root)?;
     let mut cfg = BatchConfig::new(routes, net_path, work.to_path_buf());
     cfg.episode.seed = s.seed;
     cfg.episode.additional = s.additional.clone();
@@ -280,15 +416,13 @@ pub fn run_scenario(
         vehicles: t.vehicles,
         pedestrians: t.pedestrians,
     });
-    let specs: Vec<ScenarioSpec> = s
-        .events
-        .iter()
-        .filter_map(|e| {
-            EventKind::from_name(e.kind.get_ref()).map(|k| ScenarioSpec::new(k, e.at_m))
-        })
-        .collect();
+    let specs = s.specs();
     cfg.events.pinned = BTreeMap::from([(s.route.id.clone(), specs)]);
-    let results = run_batch(&cfg, make_agent, &|_, _, _, _| {}).map_err(|e| RegressError::Run {
+    let events = std::sync::Mutex::new(Vec::new());
+    let results = run_batch(&cfg, make_agent, &|_, outcome, _, _| {
+        *events.lock().unwrap_or_else(|e| e.into_inner()) = outcome.events.clone();
+    })
+    .map_err(|e| RegressError::Run {
         path: s.path.display().to_string(),
         source: Box::new(e),
     })?;
@@ -297,7 +431,17 @@ pub fn run_scenario(
         .into_iter()
         .next()
         .ok_or_else(|| bad("the route produced no record".into()))?;
-    let failures = s.check(&record);
+    let mut failures = s.check(&record);
+    // A scripted event that never ran makes the scenario vacuous: it fails.
+    for (spec, state) in events.into_inner().unwrap_or_else(|e| e.into_inner()) {
+        if matches!(state, EventState::Pending | EventState::Skipped) {
+            failures.push(format!(
+                "event {} at {} m: did not happen ({state:?})",
+                spec.kind.name(),
+                spec.trigger_s
+            ));
+        }
+    }
     Ok(Outcome {
         scenario: s.clone(),
         record,
@@ -379,6 +523,54 @@ mod tests {
         );
         assert!(
             e.contains("ev.toml:10:8: [[event]]: attribute \"kind\": expected one of "),
+            "{e}"
+        );
+    }
+
+    /// Values that parse but cannot be meant are errors when the file is read, with
+    /// their line (before: a NaN or negative `at_m` passed with the event never run;
+    /// `ds_min = 150`, `max_game_time_s = -1` or a misspelt status failed only after
+    /// the drive).
+    #[test]
+    fn impossible_values_are_refused_when_read() {
+        let d = tempfile::tempdir().unwrap();
+        for (extra, replace, want) in [
+            ("[[event]]\nkind = \"pedestrian_crossing\"\nat_m = nan\n", None, "bad.toml:11:8: [[event]]: attribute \"at_m\": expected a finite number of metres, at least 0, found \"NaN\""),
+            ("[[event]]\nkind = \"pedestrian_crossing\"\nat_m = -5\n", None, "bad.toml:11:8: [[event]]: attribute \"at_m\": expected a finite number of metres, at least 0, found \"-5\""),
+            ("", Some(("red_light = 0", "ds_min = 150")), "bad.toml:8:10: [expect]: attribute \"ds_min\": expected a number from 0 to 100, found \"150\""),
+            ("", Some(("red_light = 0", "rc_min = -1")), "attribute \"rc_min\": expected a number from 0 to 100"),
+            ("", Some(("red_light = 0", "max_game_time_s = -1")), "bad.toml:8:19: [expect]: attribute \"max_game_time_s\": expected a positive number of seconds, found \"-1\""),
+            ("", Some(("\"Completed\"", "\"Complete\"")), "bad.toml:7:10: [expect]: attribute \"status\": expected one of \"Completed\", \"Failed\""),
+        ] {
+            let mut text = format!("{GOOD}{extra}");
+            if let Some((a, b)) = replace {
+                text = text.replace(a, b);
+            }
+            let e = Scenario::read(&write(d.path(), "bad.toml", &text))
+                .unwrap_err()
+                .to_string();
+            assert!(e.contains(want), "{text}\n{e}");
+        }
+    }
+
+    #[test]
+    fn a_missing_route_file_or_route_is_found_when_prepared() {
+        let d = tempfile::tempdir().unwrap();
+        let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+        let s = Scenario::read(&write(d.path(), "ok.toml", GOOD)).unwrap();
+        assert_eq!(s.prepare(root).unwrap().routes.routes.len(), 1);
+        let gone = GOOD.replace("town05_short.xml", "town55_short.xml");
+        let s = Scenario::read(&write(d.path(), "gone.toml", &gone)).unwrap();
+        let e = s.prepare(root).unwrap_err().to_string();
+        assert!(
+            e.contains("gone.toml: [route] file: cannot read") && e.contains("town55_short.xml"),
+            "{e}"
+        );
+        let no_id = GOOD.replace("id = \"0\"", "id = \"nope\"");
+        let s = Scenario::read(&write(d.path(), "id.toml", &no_id)).unwrap();
+        let e = s.prepare(root).unwrap_err().to_string();
+        assert!(
+            e.contains("id.toml: [route] id \"nope\": no such route"),
             "{e}"
         );
     }

@@ -66,22 +66,25 @@ impl RouteStatus {
         }
     }
 
+    /// Every status the leaderboard writes.
+    pub const KNOWN: [RouteStatus; 9] = [
+        RouteStatus::Completed,
+        RouteStatus::Failed,
+        RouteStatus::Deviated,
+        RouteStatus::Blocked,
+        RouteStatus::TimedOut,
+        RouteStatus::SimulationCrashed,
+        RouteStatus::AgentCrashed,
+        RouteStatus::SensorsInvalid,
+        RouteStatus::AgentSetupFailed,
+    ];
+
     /// The status a string names.
     pub fn parse(s: &str) -> RouteStatus {
-        [
-            RouteStatus::Completed,
-            RouteStatus::Failed,
-            RouteStatus::Deviated,
-            RouteStatus::Blocked,
-            RouteStatus::TimedOut,
-            RouteStatus::SimulationCrashed,
-            RouteStatus::AgentCrashed,
-            RouteStatus::SensorsInvalid,
-            RouteStatus::AgentSetupFailed,
-        ]
-        .into_iter()
-        .find(|st| st.as_str() == s)
-        .unwrap_or_else(|| RouteStatus::Other(s.to_string()))
+        Self::KNOWN
+            .into_iter()
+            .find(|st| st.as_str() == s)
+            .unwrap_or_else(|| RouteStatus::Other(s.to_string()))
     }
 
     pub fn is_completed(&self) -> bool {

@@ -1,7 +1,7 @@
 //! One route driven by one agent in a fresh SUMO.
 
 use super::ego::EgoLink;
-use super::events::EventRunner;
+use super::events::{EventRunner, EventState};
 use super::observer::{sensor_seed, NoObserver, TickObserver, TickView};
 use super::snapshot::{world_from_subscriptions, CONTEXT_VARS_PERSON, CONTEXT_VARS_VEHICLE};
 use crate::agent::{Agent, AgentInput, RouteContext};
@@ -113,6 +113,9 @@ pub struct EpisodeOutcome {
     pub infractions: Vec<Infraction>,
     /// Ticks the agent failed on (the ego braked instead).
     pub agent_errors: usize,
+    /// Each scripted event and the state it ended in (`Pending` or `Skipped`: it
+    /// never happened).
+    pub events: Vec<(ScenarioSpec, EventState)>,
 }
 
 /// What keeps an episode from starting at all (a crash mid-route is a record, not this).
@@ -560,6 +563,12 @@ impl<'a> Episode<'a> {
             record,
             driven: self.driven,
             agent_errors: self.agent_errors,
+            events: self
+                .events
+                .events()
+                .iter()
+                .map(|e| (e.spec.clone(), e.state))
+                .collect(),
         }
     }
 }
