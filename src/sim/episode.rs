@@ -567,7 +567,7 @@ impl<'a> Episode<'a> {
                 .events
                 .events()
                 .iter()
-                .map(|e| (e.spec.clone(), e.state))
+                .map(|e| (e.spec, e.state))
                 .collect(),
         }
     }
