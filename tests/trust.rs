@@ -351,3 +351,89 @@ fn regress_checks_every_scenario_before_driving_any() {
         "nothing was driven"
     );
 }
+
+/// No SUMO to be found is the user's problem to fix, not a score: exit 2 with the
+/// set-up hint, nothing recorded (before: exit 0 and every route "Failed -
+/// Simulation crashed").
+#[test]
+fn no_sumo_is_an_error_not_a_score() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("out");
+    let o = Command::new(env!("CARGO_BIN_EXE_tat-sumo"))
+        .args(["eval", "--agent", "expert", "--route", "0", "--routes"])
+        .arg(root().join("routes/town05_short.xml"))
+        .arg("--net")
+        .arg(root().join("sumo-nets/town05.net.xml"))
+        .arg("--out")
+        .arg(&out)
+        // A project root without .venv, no SUMO_HOME, a PATH without sumo.
+        .env("TAT_SUMO_ROOT", dir.path())
+        .env_remove("SUMO_HOME")
+        .env("PATH", "/usr/bin:/bin")
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert!(
+        err.contains("no SUMO >= 1.28.0 found") && err.contains("scripts/setup.sh"),
+        "{err}"
+    );
+    assert!(!out.join("results.json").exists());
+}
+
+/// SIGTERM (what a scheduler sends) mid-batch: the routes finished so far stay in
+/// results.json, nothing half-written is left, and no SUMO outlives tat-sumo.
+#[test]
+fn a_terminated_batch_keeps_what_it_wrote() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("out");
+    let mut child = Command::new(env!("CARGO_BIN_EXE_tat-sumo"))
+        .args(["eval", "--agent", "expert", "--no-traffic", "--routes"])
+        .arg(root().join("routes/town05_short.xml"))
+        .arg("--out")
+        .arg(&out)
+        .current_dir(root())
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::null())
+        .spawn()
+        .unwrap();
+    let results = out.join("results.json");
+    let mut waited = 0;
+    while !results.exists() && waited < 1200 {
+        std::thread::sleep(std::time::Duration::from_millis(50));
+        waited += 1;
+    }
+    assert!(results.exists(), "no route finished in 60 s");
+    // SAFETY: a signal to our own child.
+    unsafe {
+        libc::kill(child.id() as i32, libc::SIGTERM);
+    }
+    let _ = child.wait();
+    let kept = tat_sumo::score::Results::read(&results).unwrap();
+    assert!(
+        !kept.records.is_empty() && kept.records.len() < 32,
+        "{}",
+        kept.records.len()
+    );
+    assert!(out.join("provenance.json").is_file());
+    // Resuming drives only what is missing, to the end.
+    let o = tat_sumo(
+        &[
+            "eval",
+            "--agent",
+            "expert",
+            "--no-traffic",
+            "--routes",
+            "routes/town05_short.xml",
+            "--route",
+            "0",
+            "--route",
+            "1",
+            "--resume",
+            "--out",
+            out.to_str().unwrap(),
+        ],
+        &root(),
+    );
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+}
