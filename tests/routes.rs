@@ -442,3 +442,52 @@ fn an_absurdly_long_lane_is_an_error_not_an_allocation() {
         "{err}"
     );
 }
+
+/// `bench loop --json` drives real episodes and prints one row per (agent, jobs)
+/// with the fields other tools read; the stages add up to the tick.
+#[test]
+fn bench_loop_json_shape() {
+    let o = cli(&[
+        "bench",
+        "loop",
+        "--agents",
+        "expert",
+        "--jobs",
+        "1,2",
+        "--route",
+        "0",
+        "--no-traffic",
+        "--json",
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let rows = v["rows"].as_array().unwrap();
+    assert_eq!(rows.len(), 2);
+    for (r, jobs) in rows.iter().zip([1, 2]) {
+        assert_eq!(r["agent"], "expert");
+        assert_eq!(r["jobs"], jobs);
+        assert_eq!(r["routes"], 1);
+        assert!(r["real_time_factor"].as_f64().unwrap() > 1.0, "{r}");
+        assert!(r["routes_per_hour"].as_f64().unwrap() > 0.0, "{r}");
+        let stages = r["stages_ms"].as_object().unwrap();
+        for k in [
+            "sumo_traci",
+            "snapshot",
+            "criteria",
+            "sensors",
+            "model",
+            "agent",
+            "vehicle_model",
+            "other",
+        ] {
+            assert!(stages.contains_key(k), "{k} in {r}");
+        }
+        let sum: f64 = stages.values().map(|x| x.as_f64().unwrap()).sum();
+        let tick = r["tick_ms"].as_f64().unwrap();
+        assert!(
+            (sum - tick).abs() < 1e-6 * tick.max(1.0) + 1e-9,
+            "{sum} vs {tick}"
+        );
+        assert_eq!(stages["model"], 0.0, "the expert has no model");
+    }
+}

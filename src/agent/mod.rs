@@ -91,4 +91,9 @@ pub trait Agent: Send {
     fn reset(&mut self, route: &RouteContext<'_>);
     /// Decide this tick's control.
     fn run_step(&mut self, input: &AgentInput<'_>) -> Result<AgentOutput, AgentError>;
+    /// Wall time spent in model forward passes since the last [`reset`](Self::reset)
+    /// (zero for agents without a model): what `bench loop` reports as the model stage.
+    fn inference_time(&self) -> std::time::Duration {
+        std::time::Duration::ZERO
+    }
 }

@@ -161,6 +161,8 @@ pub struct NeuralAgent {
     device: Device,
     creep: Option<Creep>,
     creep_state: CreepState,
+    /// Wall time in [`infer`](Self::infer) since the last reset.
+    inference: std::time::Duration,
 }
 
 impl NeuralAgent {
@@ -205,6 +207,7 @@ impl NeuralAgent {
             device,
             creep: None,
             creep_state: CreepState::default(),
+            inference: std::time::Duration::ZERO,
         })
     }
 
@@ -328,6 +331,11 @@ impl Agent for NeuralAgent {
         self.waypoints.clear();
         self.cilrs_control = None;
         self.creep_state = CreepState::default();
+        self.inference = std::time::Duration::ZERO;
+    }
+
+    fn inference_time(&self) -> std::time::Duration {
+        self.inference
     }
 
     fn run_step(&mut self, input: &AgentInput<'_>) -> Result<AgentOutput, AgentError> {
@@ -335,7 +343,10 @@ impl Agent for NeuralAgent {
             || (self.waypoints.is_empty() && self.cilrs_control.is_none());
         self.tick += 1;
         if due {
-            self.infer(input)?;
+            let t = std::time::Instant::now();
+            let r = self.infer(input);
+            self.inference += t.elapsed();
+            r?;
         }
         if self.model.config().decoder.kind == DecoderKind::Cilrs {
             return Ok(AgentOutput {

@@ -1,6 +1,7 @@
 //! `tat-sumo bench …`: run a benchmark and print its table (or JSON).
 
 use super::net::resolve_net;
+use crate::agent::{AgentKind, AgentSpec};
 use crate::bench::model::{self as model_bench, Framework, ModelBenchConfig};
 use crate::bench::sensors::{self, SensorBenchConfig};
 use crate::bench::traci::{self, Method, TraciBenchConfig};
@@ -17,6 +18,9 @@ pub struct BenchArgs {
 
 #[derive(Debug, Subcommand)]
 pub enum BenchCommand {
+    /// The whole closed loop as `eval` runs it: for each agent and job count, the
+    /// real-time factor, the time per tick by stage and the routes per hour.
+    Loop(LoopArgs),
     /// The driving model: batch-1 forward latency and training throughput (forward,
     /// loss, backward, AdamW at batch 16) in candle, beside PyTorch running the same
     /// architecture (`benches/model_bench.py`) with as many threads.
@@ -112,8 +116,135 @@ pub enum BenchCommand {
     },
 }
 
+/// `bench loop`'s arguments.
+#[derive(Debug, Args)]
+pub struct LoopArgs {
+    /// The route file.
+    #[arg(long, default_value = "routes/town05_short.xml")]
+    pub routes: std::path::PathBuf,
+    /// The routes to drive (default: the first four of the file).
+    #[arg(long = "route")]
+    pub only: Vec<String>,
+    /// The agents, one row set each (the default agent's model as `eval` loads it).
+    #[arg(long, value_enum, value_delimiter = ',', default_value = "expert,tat")]
+    pub agents: Vec<AgentKind>,
+    /// Job counts, one row each (`eval --jobs N`).
+    #[arg(long, value_delimiter = ',', default_value = "1,2", value_parser = super::at_least_one)]
+    pub jobs: Vec<usize>,
+    /// Pin the whole run (tat-sumo, its threads, SUMO) to one CPU first, as `taskset
+    /// -c 0` would; only `--jobs 1` then makes sense.
+    #[arg(long)]
+    pub one_core: bool,
+    #[command(flatten)]
+    pub drive: super::drive::DriveArgs,
+    /// Print `{"rows": [{"agent", "jobs", "real_time_factor", "routes_per_hour",
+    /// "stages_ms", "tick_ms", ...}, ...]}`.
+    #[arg(long)]
+    pub json: bool,
+}
+
+fn bench_loop(args: LoopArgs) -> anyhow::Result<ExitCode> {
+    use crate::bench::closed_loop::{self, LoopBenchConfig};
+    anyhow::ensure!(
+        !args.one_core || args.jobs.iter().all(|&j| j == 1),
+        "--one-core runs on one CPU: use --jobs 1"
+    );
+    // Before any thread or SUMO starts: they inherit the mask.
+    let pinned_cpu = if args.one_core {
+        Some(
+            closed_loop::pin_to_one_cpu()
+                .context("--one-core: cannot pin this process to a CPU")?,
+        )
+    } else {
+        None
+    };
+    let (net_path, net, _) = super::routes::load(&args.routes, None, args.drive.carla_coords)?;
+    let mut routes = super::drive::read_routes(&args.routes, &net, args.drive.carla_coords)?;
+    if args.only.is_empty() {
+        routes.routes.truncate(4);
+    } else {
+        routes.routes.retain(|r| args.only.contains(&r.id));
+        anyhow::ensure!(
+            !routes.routes.is_empty(),
+            "no route matches {:?}",
+            args.only
+        );
+    }
+    let work = WorkDir::new("bench-loop").context("creating a temporary directory")?;
+    let mut batch = super::drive::batch_config(
+        &args.drive,
+        routes,
+        net_path,
+        &net,
+        work.path().join("out"),
+        false,
+    );
+    batch.events.pinned = crate::scenario::events::read_scenarios(&args.routes)?;
+    let cfg = LoopBenchConfig {
+        batch,
+        agents: args.agents.iter().map(|&k| AgentSpec::new(k)).collect(),
+        jobs: args.jobs.clone(),
+        pinned_cpu,
+    };
+    let rows = closed_loop::run(&cfg, work.path(), &|m| eprintln!("bench loop: {m}"))?;
+    if args.json {
+        println!("{}", serde_json::json!({ "rows": rows }));
+        return Ok(ExitCode::SUCCESS);
+    }
+    println!(
+        "bench loop: {} routes of {} ({}{})",
+        cfg.batch.routes.routes.len(),
+        args.routes.display(),
+        match &cfg.batch.episode.traffic {
+            Some(t) => format!("{} vehicles, {} pedestrians", t.vehicles, t.pedestrians),
+            None => "no traffic".to_string(),
+        },
+        match pinned_cpu {
+            Some(c) => format!(", pinned to CPU {c}"),
+            None => String::new(),
+        }
+    );
+    let stage_names: Vec<String> = rows
+        .first()
+        .map(|r| r.stages_ms.keys().cloned().collect())
+        .unwrap_or_default();
+    print!(
+        "{:<8} {:>4} {:>7} {:>9} {:>8}",
+        "agent", "jobs", "RTF", "routes/h", "tick ms"
+    );
+    for n in &stage_names {
+        print!(" {n:>13}");
+    }
+    println!();
+    for r in &rows {
+        print!(
+            "{:<8} {:>4} {:>7.1} {:>9.1} {:>8.2}",
+            r.agent, r.jobs, r.real_time_factor, r.routes_per_hour, r.tick_ms
+        );
+        for n in &stage_names {
+            print!(" {:>13.3}", r.stages_ms.get(n).copied().unwrap_or(0.0));
+        }
+        println!();
+    }
+    for agent in args.agents.iter().map(|k| k.name()) {
+        let per = |j: usize| {
+            rows.iter()
+                .find(|r| r.agent == agent && r.jobs == j)
+                .map(|r| r.routes_per_hour)
+        };
+        if let (Some(one), Some(two)) = (per(1), per(2)) {
+            println!(
+                "{agent}: routes per hour with --jobs 2 / --jobs 1 = {:.2}",
+                two / one
+            );
+        }
+    }
+    Ok(ExitCode::SUCCESS)
+}
+
 pub fn run(args: BenchArgs) -> anyhow::Result<ExitCode> {
     match args.command {
+        BenchCommand::Loop(args) => bench_loop(args),
         BenchCommand::Model {
             presets,
             decoders,

@@ -18,7 +18,7 @@ use crate::units::{Meters, MetersPerSecond, Seconds};
 use crate::world::{Ego, World};
 use std::path::PathBuf;
 use std::sync::Arc;
-use std::time::Instant;
+use std::time::{Duration, Instant};
 
 /// SUMO step, seconds (20 Hz, as the leaderboard).
 pub const STEP_LENGTH_S: f64 = 0.05;
@@ -104,6 +104,74 @@ impl EpisodeConfig {
     }
 }
 
+/// Wall time an episode spent in each stage of its ticks (the closed loop's cost, as
+/// `bench loop` reports it). A tick's stages add up to the tick: `other` is what is
+/// left (the route planner, logging, the loop itself).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct StageTimes {
+    /// Ticks driven.
+    pub ticks: u64,
+    /// Building the tick's message, SUMO's step and the reply (TraCI round trip).
+    pub sumo_traci: Duration,
+    /// The world snapshot from the subscription results.
+    pub snapshot: Duration,
+    /// The leaderboard criteria.
+    pub criteria: Duration,
+    /// Synthesising the sensors (LiDAR, BEV, camera) for the agent or observer.
+    pub sensors: Duration,
+    /// The model's forward passes inside the agent ([`Agent::inference_time`]).
+    pub model: Duration,
+    /// The rest of the agent's step (a neural agent's controller; the expert's
+    /// planning and controller).
+    pub agent: Duration,
+    /// The observer (recordings, the training-data log).
+    pub observer: Duration,
+    /// The vehicle model and the route progress.
+    pub vehicle_model: Duration,
+    /// The whole ticks.
+    pub total: Duration,
+}
+
+impl StageTimes {
+    /// The stages with their names, `other` last (what the named ones leave of
+    /// `total`).
+    pub fn stages(&self) -> [(&'static str, Duration); 9] {
+        let named = self.sumo_traci
+            + self.snapshot
+            + self.criteria
+            + self.sensors
+            + self.model
+            + self.agent
+            + self.observer
+            + self.vehicle_model;
+        [
+            ("sumo_traci", self.sumo_traci),
+            ("snapshot", self.snapshot),
+            ("criteria", self.criteria),
+            ("sensors", self.sensors),
+            ("model", self.model),
+            ("agent", self.agent),
+            ("observer", self.observer),
+            ("vehicle_model", self.vehicle_model),
+            ("other", self.total.saturating_sub(named)),
+        ]
+    }
+
+    /// Both episodes' times.
+    pub fn add(&mut self, o: &StageTimes) {
+        self.ticks += o.ticks;
+        self.sumo_traci += o.sumo_traci;
+        self.snapshot += o.snapshot;
+        self.criteria += o.criteria;
+        self.sensors += o.sensors;
+        self.model += o.model;
+        self.agent += o.agent;
+        self.observer += o.observer;
+        self.vehicle_model += o.vehicle_model;
+        self.total += o.total;
+    }
+}
+
 /// What an episode produced.
 #[derive(Clone, Debug)]
 pub struct EpisodeOutcome {
@@ -116,6 +184,8 @@ pub struct EpisodeOutcome {
     /// Each scripted event and the state it ended in (`Pending` or `Skipped`: it
     /// never happened).
     pub events: Vec<(ScenarioSpec, EventState)>,
+    /// Where the ticks' wall time went.
+    pub stages: StageTimes,
 }
 
 /// What keeps an episode from starting at all (a crash mid-route is a record, not this).
@@ -201,6 +271,7 @@ pub struct Episode<'a> {
     driven: Vec<Point2>,
     /// Ticks the agent failed on.
     agent_errors: usize,
+    stages: StageTimes,
 }
 
 /// SUMO running with the ego in it, between two ticks.
@@ -258,6 +329,7 @@ impl<'a> Episode<'a> {
             events: EventRunner::new(net, plan, events)?,
             driven: Vec::new(),
             agent_errors: 0,
+            stages: StageTimes::default(),
         })
     }
 
@@ -404,15 +476,27 @@ impl<'a> Episode<'a> {
             route,
         };
         let max_ticks = ((self.criteria.timeout().0 + 10.0) / STEP_LENGTH_S) as u64;
+        // None: the ticks ran out; Some(failure or none): the route ended.
+        let mut ended = None;
         for tick in 0..max_ticks {
             match self.tick(&mut live, &mut driver, tick).await {
-                Ok(Tick::Next) => {}
-                Ok(Tick::Done) => return Ok(None),
-                Err(e) => return Ok(crashed(e, &live.sumo)),
+                Ok(Tick::Next) => continue,
+                Ok(Tick::Done) => ended = Some(None),
+                Err(e) => ended = Some(crashed(e, &live.sumo)),
+            }
+            break;
+        }
+        // The agent's step holds its model's forwards: split them out.
+        let model = driver.agent.inference_time();
+        self.stages.model = model.min(self.stages.agent);
+        self.stages.agent = self.stages.agent.saturating_sub(model);
+        match ended {
+            Some(failure) => Ok(failure),
+            None => {
+                let _ = live.c.close().await;
+                Ok(None)
             }
         }
-        let _ = live.c.close().await;
-        Ok(None)
     }
 
     /// Insert the ego, subscribe to the lights, place it and step, subscribe to its
@@ -466,9 +550,13 @@ impl<'a> Episode<'a> {
             height: cfg.ego.height,
         };
         let time = live.time;
+        let t_start = Instant::now();
         let world = world_from_subscriptions(Seconds(time), EGO_ID, ego, live.c.subscriptions());
         self.driven.push(state.pose.position());
+        let t = Instant::now();
+        self.stages.snapshot += t - t_start;
         let outcome = self.criteria.tick(&world);
+        self.stages.criteria += t.elapsed();
         if let Some(every) = cfg.progress_every_s {
             if ((time / STEP_LENGTH_S).round() as u64)
                 .is_multiple_of((every / STEP_LENGTH_S).round().max(1.0) as u64)
@@ -492,10 +580,12 @@ impl<'a> Episode<'a> {
         let (target, command) = d.planner.run_step_ego(&state.pose);
         let want = d.agent.sensors().union(d.observer.wants(tick));
         let seed = sensor_seed(self.route_seed, tick);
+        let t = Instant::now();
         let observation = match d.sensing {
             Some(s) if want.any_rendered() => Some(s.observe(&world, want, seed)),
             _ => None,
         };
+        self.stages.sensors += t.elapsed();
         let input = AgentInput {
             time: Seconds(time),
             speed: MetersPerSecond(state.speed),
@@ -505,6 +595,7 @@ impl<'a> Episode<'a> {
             route: d.route,
             observation: observation.as_ref(),
         };
+        let t = Instant::now();
         let output = match d.agent.run_step(&input) {
             Ok(out) => Some(out),
             Err(e) => {
@@ -513,7 +604,9 @@ impl<'a> Episode<'a> {
                 None
             }
         };
+        self.stages.agent += t.elapsed();
         let control = output.as_ref().map_or(Control::STOP, |o| o.control);
+        let t = Instant::now();
         d.observer.on_tick(&TickView {
             tick,
             world: &world,
@@ -526,8 +619,12 @@ impl<'a> Episode<'a> {
             progress: live.progress,
             sensor_seed: seed,
         });
+        let t_vehicle = Instant::now();
+        self.stages.observer += t_vehicle - t;
         KinematicBicycle::default().step(state, &control, Seconds(STEP_LENGTH_S));
         live.progress = route_progress(plan, live.progress, state.pose.position());
+        let t = Instant::now();
+        self.stages.vehicle_model += t - t_vehicle;
         let mut b = live.c.batch();
         self.ego.place(&mut b, &state.pose);
         let scripted = self.events.tick(&mut b, plan.dense[live.progress].s, time);
@@ -538,6 +635,9 @@ impl<'a> Episode<'a> {
                 tracing::debug!(error = %e, "a scripted event's command was refused");
             }
         }
+        self.stages.sumo_traci += t.elapsed();
+        self.stages.total += t_start.elapsed();
+        self.stages.ticks += 1;
         live.time += STEP_LENGTH_S;
         Ok(Tick::Next)
     }
@@ -563,6 +663,7 @@ impl<'a> Episode<'a> {
             record,
             driven: self.driven,
             agent_errors: self.agent_errors,
+            stages: self.stages,
             events: self
                 .events
                 .events()

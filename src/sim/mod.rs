@@ -16,7 +16,7 @@ mod snapshot;
 pub use ego::EgoLink;
 pub use episode::{
     route_seed, run_episode, run_episode_observed, EgoSpec, Episode, EpisodeConfig, EpisodeError,
-    EpisodeOutcome, TrafficConfig, CONTEXT_RANGE_M, EGO_ID, EGO_MATCH_THRESHOLD_M,
+    EpisodeOutcome, StageTimes, TrafficConfig, CONTEXT_RANGE_M, EGO_ID, EGO_MATCH_THRESHOLD_M,
 };
 pub use events::{Event, EventRunner, EventState};
 pub use observer::{sensor_seed, NoObserver, TickObserver, TickView};
