@@ -81,8 +81,15 @@ pub struct AgentError {
 pub trait Agent: Send {
     /// A short name (`expert`, `tat`, ...), used in logs and results.
     fn name(&self) -> &str;
-    /// The sensors the runner must synthesise for it.
+    /// The sensors the runner must synthesise for it (the scene is built when any
+    /// of them is rendered).
     fn sensors(&self) -> Sensors;
+    /// The sensors it needs at the coming tick, whose world is `world` (a neural
+    /// agent that runs its model every second tick needs none in between): the
+    /// runner renders only these. Defaults to [`sensors`](Self::sensors).
+    fn sensors_for(&self, _world: &World) -> Sensors {
+        self.sensors()
+    }
     /// The rig to synthesise them with (`None`: the default rig).
     fn rig(&self) -> Option<crate::sensors::SensorRig> {
         None

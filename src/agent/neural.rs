@@ -21,6 +21,7 @@ use crate::model::{DrivingModel, Mode, ModelInputs, Prediction};
 use crate::sensors::Sensors;
 use crate::sensors::{SensorRig, RIG_FILE};
 use crate::units::MetersPerSecond;
+use crate::world::World;
 use candle_core::{Device, Tensor};
 use std::path::Path;
 
@@ -211,6 +212,12 @@ impl NeuralAgent {
         })
     }
 
+    /// Whether the model runs at the coming tick.
+    fn due(&self) -> bool {
+        self.tick.is_multiple_of(self.run_every)
+            || (self.waypoints.is_empty() && self.cilrs_control.is_none())
+    }
+
     /// With Transfuser 2022's creep controller (see [`Creep`]).
     pub fn with_creep(mut self, creep: Creep) -> Self {
         self.creep = Some(creep);
@@ -338,9 +345,25 @@ impl Agent for NeuralAgent {
         self.inference
     }
 
+    fn sensors_for(&self, world: &World) -> Sensors {
+        let all = self.sensors();
+        if self.due() {
+            return all;
+        }
+        // Between forwards only the creep looks at the sensors (the BEV's safety box),
+        // on the ticks it drives: asked of a copy of its state, as run_step will.
+        let creeps = self.creep.is_some_and(|c| {
+            let mut probe = self.creep_state;
+            probe.step(&c, world.time.0, world.ego.speed)
+        });
+        Sensors {
+            lidar: all.lidar && creeps,
+            ..Sensors::default()
+        }
+    }
+
     fn run_step(&mut self, input: &AgentInput<'_>) -> Result<AgentOutput, AgentError> {
-        let due = self.tick.is_multiple_of(self.run_every)
-            || (self.waypoints.is_empty() && self.cilrs_control.is_none());
+        let due = self.due();
         self.tick += 1;
         if due {
             let t = std::time::Instant::now();

@@ -578,7 +578,7 @@ impl<'a> Episode<'a> {
             return Ok(Tick::Done);
         }
         let (target, command) = d.planner.run_step_ego(&state.pose);
-        let want = d.agent.sensors().union(d.observer.wants(tick));
+        let want = d.agent.sensors_for(&world).union(d.observer.wants(tick));
         let seed = sensor_seed(self.route_seed, tick);
         let t = Instant::now();
         let observation = match d.sensing {
