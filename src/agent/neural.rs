@@ -1,4 +1,4 @@
-//! Neural agents: a trained [`DrivingModel`](crate::model::DrivingModel) (TAT, GRU or
+//! Neural agents: a trained [`DrivingModel`] (TAT, GRU or
 //! CILRS) driving from the synthesised sensors, as Transfuser's agent does: the
 //! waypoints it predicts go through TAT.md's PID controller; CILRS's controls are
 //! applied as they are. The model runs every `run_every` ticks (Transfuser: every

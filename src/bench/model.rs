@@ -13,7 +13,7 @@
 //! measured in interleaved rounds (the order alternating) and the medians over all
 //! rounds are reported. PyTorch gets the same 2 threads as candle's pool
 //! (`torch.set_num_threads`), and runs with its default and with passive OpenMP
-//! waiting, its better result counting (see [`TORCH_WAIT_POLICIES`]). The PyTorch rows need torch in the project's `.venv`
+//! waiting, its better result counting (see `TORCH_WAIT_POLICIES`). The PyTorch rows need torch in the project's `.venv`
 //! (`scripts/setup.sh` does not install it; `.venv/bin/python -m pip install torch`);
 //! without it they are skipped with a note.
 

@@ -281,7 +281,7 @@ impl ResNet {
         })
     }
 
-    /// Fold every batch norm into its convolution for inference (see [`ConvBn`]):
+    /// Fold every batch norm into its convolution for inference (see `ConvBn`):
     /// eval-mode forwards then give the same maps up to float rounding.
     pub fn fold_batch_norms(&mut self) -> Result<()> {
         self.stem.fold()?;

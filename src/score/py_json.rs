@@ -6,7 +6,7 @@
 //!   its own, separated by `,` (no trailing space), with `": "` between key and value,
 //!   and writes empty containers as `[]` and `{}` — exactly serde_json's pretty layout
 //!   with a 4-space indent, so those methods are [`PrettyFormatter`]'s.
-//! - Floats: Python's `repr` ([`super::py_float`]: `1.0`, `1e-05`, `1e+16`).
+//! - Floats: Python's `repr` (`score::py_float`: `1.0`, `1e-05`, `1e+16`).
 //! - Strings: `ensure_ascii=True`: everything outside `' '..='~'` as `\uXXXX`
 //!   (UTF-16, lowercase hex), `\n` `\r` `\t` `\b` `\f` `\"` `\\` as serde_json escapes them.
 //! - Keys: sorted by code point ([`SortedKeys`]), whatever order the map keeps.

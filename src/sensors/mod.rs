@@ -38,7 +38,7 @@ use serde::{Deserialize, Serialize};
 /// What an agent needs synthesised for it each tick.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub struct Sensors {
-    /// Sees the whole [`World`](crate::world::World) (actors, light states) and the dense route.
+    /// Sees the whole [`World`] (actors, light states) and the dense route.
     pub privileged: bool,
     /// The LiDAR BEV histogram.
     pub lidar: bool,

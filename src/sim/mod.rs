@@ -4,8 +4,12 @@
 //! the commands of `scenario::events` into TraCI calls.
 //!
 //! Tick order (one TraCI message per tick; SUMO runs the step after the message's
-//! other commands): read the world left by the previous step → criteria → agent →
-//! vehicle model → queue the ego's placement (and scripted events) → step.
+//! other commands): read the world left by the previous step → criteria → the sensors
+//! the agent asks for this tick → agent → observer → vehicle model → queue the ego's
+//! placement (and scripted events) → step. [`Episode`] holds these steps as methods,
+//! [`EgoLink`] the ego's TraCI steps, [`StageTimes`] the wall time of each stage.
+//! Observers ([`TickObserver`]) see every tick: the training-data log
+//! (`dataset::FrameLogger`) and recordings (`draw::Recording`) plug in here.
 
 mod ego;
 mod episode;
