@@ -164,6 +164,11 @@ pub struct NeuralAgent {
     creep_state: CreepState,
     /// Wall time in [`infer`](Self::infer) since the last reset.
     inference: std::time::Duration,
+    /// A one-thread pool the forward runs in: beside SUMO a batch-1 forward is
+    /// faster on the calling thread alone than split over the global pool, whose
+    /// second thread waits for a core SUMO holds (`bench loop`: 5.1 against 8.1 ms a
+    /// tick on 2 cores). `None` if the pool could not be made (the global pool then).
+    pool: Option<std::sync::Arc<rayon::ThreadPool>>,
 }
 
 impl NeuralAgent {
@@ -209,6 +214,11 @@ impl NeuralAgent {
             creep: None,
             creep_state: CreepState::default(),
             inference: std::time::Duration::ZERO,
+            pool: rayon::ThreadPoolBuilder::new()
+                .num_threads(1)
+                .build()
+                .ok()
+                .map(std::sync::Arc::new),
         })
     }
 
@@ -367,7 +377,10 @@ impl Agent for NeuralAgent {
         self.tick += 1;
         if due {
             let t = std::time::Instant::now();
-            let r = self.infer(input);
+            let r = match self.pool.clone() {
+                Some(pool) => pool.install(|| self.infer(input)),
+                None => self.infer(input),
+            };
             self.inference += t.elapsed();
             r?;
         }
