@@ -32,27 +32,24 @@ fn collected_frames_render_to_the_logged_bytes() {
     let tmp = tempfile::tempdir().unwrap();
     let routes = first_routes("routes/town02_short.xml", 2, tmp.path());
     let out = tmp.path().join("ds");
-    let run = tat_sumo()
-        .args([
-            "collect",
-            "--jobs",
-            "2",
-            "--vehicles",
-            "20",
-            "--pedestrians",
-            "10",
-            "--out",
-        ])
-        .arg(&out)
-        .arg("--routes")
-        .arg(&routes)
-        .output()
-        .unwrap();
-    assert!(
-        run.status.success(),
-        "{}",
-        String::from_utf8_lossy(&run.stderr)
-    );
+    // `collect` of the two routes in light traffic, with more flags as given.
+    let collect = |more: &[&str]| {
+        let run = tat_sumo()
+            .arg("collect")
+            .args(more)
+            .args(["--vehicles", "20", "--pedestrians", "10", "--out"])
+            .arg(&out)
+            .arg("--routes")
+            .arg(&routes)
+            .output()
+            .unwrap();
+        assert!(
+            run.status.success(),
+            "{}",
+            String::from_utf8_lossy(&run.stderr)
+        );
+    };
+    collect(&["--jobs", "2"]);
 
     let ds = Dataset::open(&out).unwrap();
     assert_eq!(ds.index.routes.len(), 2);
@@ -204,29 +201,7 @@ fn collected_frames_render_to_the_logged_bytes() {
     // --resume drives nothing again and keeps what was written.
     let file0 = out.join(&ds.index.routes[0].file);
     let before = std::fs::metadata(&file0).unwrap().modified().unwrap();
-    let resume = || {
-        let again = tat_sumo()
-            .args([
-                "collect",
-                "--resume",
-                "--vehicles",
-                "20",
-                "--pedestrians",
-                "10",
-                "--out",
-            ])
-            .arg(&out)
-            .arg("--routes")
-            .arg(&routes)
-            .output()
-            .unwrap();
-        assert!(
-            again.status.success(),
-            "{}",
-            String::from_utf8_lossy(&again.stderr)
-        );
-    };
-    resume();
+    collect(&["--resume"]);
     assert_eq!(
         std::fs::metadata(&file0).unwrap().modified().unwrap(),
         before
@@ -237,7 +212,7 @@ fn collected_frames_render_to_the_logged_bytes() {
     // (before: the route stayed done with 0 frames for good).
     let kept = std::fs::read(&file0).unwrap();
     std::fs::remove_file(&file0).unwrap();
-    resume();
+    collect(&["--resume"]);
     assert_eq!(Dataset::open(&out).unwrap().index, ds.index);
     assert_eq!(
         read_frames(&file0).unwrap(),
