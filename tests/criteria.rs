@@ -95,10 +95,7 @@ impl Agent for Blind {
             .map(|k| pose.world_to_ego(line.point_at(here + self.speed * 0.5 * k as f64)))
             .collect();
         let control = self.ctl.step(&wps, input.speed);
-        Ok(AgentOutput {
-            control,
-            waypoints: wps,
-        })
+        Ok(AgentOutput::new(control, wps))
     }
 }
 

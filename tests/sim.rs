@@ -25,10 +25,7 @@ impl Agent for StandStill {
     }
     fn reset(&mut self, _: &RouteContext<'_>) {}
     fn run_step(&mut self, _: &AgentInput<'_>) -> Result<AgentOutput, AgentError> {
-        Ok(AgentOutput {
-            control: Control::STOP,
-            waypoints: vec![],
-        })
+        Ok(AgentOutput::new(Control::STOP, vec![]))
     }
 }
 
@@ -162,10 +159,7 @@ impl Agent for KillSumo {
                 .status();
             self.kill = false;
         }
-        Ok(AgentOutput {
-            control: Control::STOP,
-            waypoints: vec![],
-        })
+        Ok(AgentOutput::new(Control::STOP, vec![]))
     }
 }
 

@@ -66,6 +66,19 @@ pub struct AgentOutput {
     /// The future waypoints the agent means to follow (ego frame, 0.5 s apart), if it
     /// predicts any: the expert's are the training targets.
     pub waypoints: Vec<Point2>,
+    /// The privileged expert's reasons, logged with its frames; `None` for others.
+    pub labels: Option<crate::dataset::ExpertLabels>,
+}
+
+impl AgentOutput {
+    /// A control and the waypoints it follows, without labels.
+    pub fn new(control: Control, waypoints: Vec<Point2>) -> Self {
+        AgentOutput {
+            control,
+            waypoints,
+            labels: None,
+        }
+    }
 }
 
 /// An agent that failed this tick (a NaN, a failed forward pass). The runner brakes

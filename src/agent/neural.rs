@@ -385,10 +385,10 @@ impl Agent for NeuralAgent {
             r?;
         }
         if self.model.config().decoder.kind == DecoderKind::Cilrs {
-            return Ok(AgentOutput {
-                control: self.cilrs_control.unwrap_or(Control::STOP),
-                waypoints: Vec::new(),
-            });
+            return Ok(AgentOutput::new(
+                self.cilrs_control.unwrap_or(Control::STOP),
+                Vec::new(),
+            ));
         }
         let speed = input.speed;
         let creep = self.creep;
@@ -414,10 +414,7 @@ impl Agent for NeuralAgent {
             }
             _ => self.controller.step(&self.waypoints, speed),
         };
-        Ok(AgentOutput {
-            control,
-            waypoints: self.waypoints.clone(),
-        })
+        Ok(AgentOutput::new(control, self.waypoints.clone()))
     }
 }
 

@@ -56,6 +56,36 @@ pub struct Frame {
     pub sensor_seed: u64,
     /// [`Observation::digest`] of the sensors rendered from this frame, hex.
     pub digest: String,
+    /// What the privileged expert knew and decided at this frame (the light and
+    /// target-speed heads' labels); absent in datasets logged before them.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub expert: Option<ExpertLabels>,
+}
+
+/// Why the expert slows down: the kind of its binding hazard.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum HazardKind {
+    Vehicle,
+    Pedestrian,
+    RedLight,
+    YellowLight,
+    StopSign,
+    Yield,
+}
+
+/// The expert's privileged labels of one frame.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ExpertLabels {
+    /// The planned speed at the ego's position after every hazard, m/s.
+    pub target_speed: f64,
+    /// The hazard binding the plan within its horizon, if any.
+    pub hazard: Option<HazardKind>,
+    /// Metres along the route from the ego's centre to where the nearest red (or
+    /// stoppable yellow) light wants it to stop, when one lies within the expert's
+    /// look-ahead (whether or not it binds: a leader may bind first).
+    pub light_stop_m: Option<f64>,
 }
 
 /// One route of a dataset.

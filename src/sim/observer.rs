@@ -73,6 +73,7 @@ impl TickObserver for FrameLogger {
             waypoints: view.output.map(|o| o.waypoints.clone()).unwrap_or_default(),
             sensor_seed: view.sensor_seed,
             digest: String::new(),
+            expert: view.output.and_then(|o| o.labels.clone()),
         });
     }
 

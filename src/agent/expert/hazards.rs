@@ -5,6 +5,7 @@
 
 use super::profile::{Crossing, RouteCache, Rule};
 use super::{ExpertAgent, ExpertConfig};
+use crate::dataset::HazardKind;
 use crate::geom::{distance_to_polygon, Pose2, Vector2};
 use crate::net::Direction;
 use crate::world::{ActorKind, LinkState, World};
@@ -24,6 +25,20 @@ pub enum Hazard {
     StopSign,
     /// Waiting for traffic with priority at a minor link or left turn.
     Yield,
+}
+
+impl Hazard {
+    /// Its kind, as the training log records it.
+    pub fn kind(&self) -> HazardKind {
+        match self {
+            Hazard::Vehicle(_) => HazardKind::Vehicle,
+            Hazard::Pedestrian(_) => HazardKind::Pedestrian,
+            Hazard::RedLight(_) => HazardKind::RedLight,
+            Hazard::YellowLight(_) => HazardKind::YellowLight,
+            Hazard::StopSign => HazardKind::StopSign,
+            Hazard::Yield => HazardKind::Yield,
+        }
+    }
 }
 
 /// Something ahead the ego must stop for: its centre should stop at `s_stop`

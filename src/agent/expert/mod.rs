@@ -35,6 +35,7 @@
 
 use super::{Agent, AgentError, AgentInput, AgentOutput, RouteContext};
 use crate::control::WaypointController;
+use crate::dataset::ExpertLabels;
 use crate::geom::Point2;
 use crate::sensors::Sensors;
 use crate::units::MetersPerSecond;
@@ -263,6 +264,15 @@ impl Agent for ExpertAgent {
         }
 
         let control = self.controller.step(&waypoints, MetersPerSecond(speed));
+        let labels = ExpertLabels {
+            target_speed: target_now,
+            hazard: hazard.map(|k| obstacles[k].hazard.kind()),
+            light_stop_m: obstacles
+                .iter()
+                .filter(|o| matches!(o.hazard, Hazard::RedLight(_) | Hazard::YellowLight(_)))
+                .map(|o| o.s_stop - s_ego)
+                .reduce(f64::min),
+        };
         self.last = Some(Decision {
             s: s_ego,
             lateral,
@@ -270,7 +280,11 @@ impl Agent for ExpertAgent {
             hazard: hazard.map(|k| obstacles[k].hazard.clone()),
             stop_s: hazard.map(|k| obstacles[k].s_stop),
         });
-        Ok(AgentOutput { control, waypoints })
+        Ok(AgentOutput {
+            control,
+            waypoints,
+            labels: Some(labels),
+        })
     }
 }
 
