@@ -151,6 +151,53 @@ fn train_resume_and_drive_with_the_model() {
     input.observation = None;
     assert!(fresh.run_step(&input).is_err());
 
+    // The expert's labels are in every frame; a model with driving-state heads
+    // trains on them and drives; on frames without them it is refused.
+    let ds = tat_sumo::dataset::Dataset::open(&data).unwrap();
+    let frames = ds.route_frames(0).unwrap();
+    assert!(frames.iter().all(|f| f
+        .expert
+        .as_ref()
+        .is_some_and(|e| e.target_speed.is_finite() && e.target_speed >= 0.0)));
+    assert!(
+        frames
+            .iter()
+            .any(|f| f.expert.as_ref().unwrap().target_speed > 1.0),
+        "the expert never meant to drive"
+    );
+    let heads = tmp.path().join("heads");
+    let heads_train = |data: &Path| {
+        let mut c = tat_sumo();
+        c.args(["train", "--quiet", "--heads", "--epochs", "1"])
+            .args(["--batch-size", "4", "--max-train-samples", "8"])
+            .args(["--validation-share", "0", "--data"])
+            .arg(data)
+            .arg("--out")
+            .arg(&heads);
+        c.output().unwrap()
+    };
+    let out = heads_train(&data);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let cfg: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(heads.join("config.json")).unwrap()).unwrap();
+    assert_eq!(cfg["heads"]["light"], true);
+    let mut agent = NeuralAgent::load(tat_sumo::agent::AgentKind::TatCt, &heads, 1).unwrap();
+    agent.reset(&ctx);
+    input.observation = Some(&obs);
+    let out = agent.run_step(&input).unwrap();
+    assert_eq!(out.waypoints.len(), 4);
+    assert!(out.control.throttle.is_finite());
+    let old = tmp.path().join("old");
+    copy_without_labels(&data, &old);
+    let out = heads_train(&old);
+    assert!(!out.status.success());
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("no expert labels"), "{err}");
+
     // A model folder without its rig is refused with the file named.
     std::fs::remove_file(model.join("rig.json")).unwrap();
     let bad = tat_sumo()
@@ -168,4 +215,44 @@ fn train_resume_and_drive_with_the_model() {
         .unwrap();
     assert!(!bad.status.success());
     assert!(String::from_utf8_lossy(&bad.stderr).contains("rig.json"));
+}
+
+/// A copy of dataset `src` as logged before the expert's labels were.
+fn copy_without_labels(src: &Path, dst: &Path) {
+    use std::io::{BufRead, Write};
+    for entry in walk(src) {
+        let rel = entry.strip_prefix(src).unwrap();
+        let to = dst.join(rel);
+        std::fs::create_dir_all(to.parent().unwrap()).unwrap();
+        if entry.to_string_lossy().ends_with(".jsonl.gz") {
+            let r = std::io::BufReader::new(flate2::read::GzDecoder::new(
+                std::fs::File::open(&entry).unwrap(),
+            ));
+            let mut w = flate2::write::GzEncoder::new(
+                std::fs::File::create(&to).unwrap(),
+                flate2::Compression::fast(),
+            );
+            for line in r.lines() {
+                let mut v: serde_json::Value = serde_json::from_str(&line.unwrap()).unwrap();
+                v.as_object_mut().unwrap().remove("expert");
+                writeln!(w, "{v}").unwrap();
+            }
+            w.finish().unwrap();
+        } else {
+            std::fs::copy(&entry, &to).unwrap();
+        }
+    }
+}
+
+fn walk(dir: &Path) -> Vec<std::path::PathBuf> {
+    let mut out = Vec::new();
+    for e in std::fs::read_dir(dir).unwrap() {
+        let p = e.unwrap().path();
+        if p.is_dir() {
+            out.extend(walk(&p));
+        } else {
+            out.push(p);
+        }
+    }
+    out
 }

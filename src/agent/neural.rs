@@ -149,6 +149,56 @@ fn check_rig(rig: &SensorRig, cfg: &crate::model::ModelConfig) -> Result<(), (St
     Ok(())
 }
 
+/// What the driving-state heads said at the last forward (past the paper; see
+/// [`crate::model::state_head`]).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct DrivingState {
+    /// The speed the ego should drive at, m/s: the classes' speeds weighted by their
+    /// probabilities; 0 when the standstill class is the likeliest.
+    pub speed: Option<f64>,
+    /// The light head's probability that a light ahead says stop.
+    pub light_stop: Option<f64>,
+}
+
+impl DrivingState {
+    /// Above this probability the light head's "stop" is obeyed.
+    pub const STOP_ABOVE: f64 = 0.5;
+
+    fn from_logits(
+        logits: &crate::model::state_head::StateLogits,
+        classes: &[f64],
+    ) -> candle_core::Result<DrivingState> {
+        let probs = |t: &Tensor| -> candle_core::Result<Vec<f64>> {
+            candle_nn::ops::softmax(t, 1)?
+                .flatten_all()?
+                .to_dtype(candle_core::DType::F64)?
+                .to_vec1::<f64>()
+        };
+        let speed = match &logits.speed {
+            Some(t) => {
+                let p = probs(t)?;
+                let likeliest = (0..p.len()).max_by(|&a, &b| p[a].total_cmp(&p[b]));
+                Some(if likeliest == Some(0) {
+                    0.0
+                } else {
+                    p.iter().zip(classes).map(|(p, c)| p * c).sum()
+                })
+            }
+            None => None,
+        };
+        let light_stop = match &logits.light {
+            Some(t) => probs(t)?.get(1).copied(),
+            None => None,
+        };
+        Ok(DrivingState { speed, light_stop })
+    }
+
+    /// Whether the light head says stop.
+    pub fn stop_for_light(&self) -> bool {
+        self.light_stop.is_some_and(|p| p > Self::STOP_ABOVE)
+    }
+}
+
 /// A trained model driving the ego.
 pub struct NeuralAgent {
     name: String,
@@ -162,6 +212,8 @@ pub struct NeuralAgent {
     device: Device,
     creep: Option<Creep>,
     creep_state: CreepState,
+    /// The heads' latest outputs (models with driving-state heads).
+    state: Option<DrivingState>,
     /// Wall time in [`infer`](Self::infer) since the last reset.
     inference: std::time::Duration,
     /// A one-thread pool the forward runs in: beside SUMO a batch-1 forward is
@@ -213,6 +265,7 @@ impl NeuralAgent {
             device,
             creep: None,
             creep_state: CreepState::default(),
+            state: None,
             inference: std::time::Duration::ZERO,
             pool: rayon::ThreadPoolBuilder::new()
                 .num_threads(1)
@@ -286,11 +339,24 @@ impl NeuralAgent {
         if let Some(l) = &lidar {
             inputs = inputs.lidar(l);
         }
-        match self
+        let (prediction, logits) = self
             .model
-            .forward(&inputs, Mode::Eval)
-            .map_err(|e| self.fail(format!("{e:#}")))?
-        {
+            .forward_all(&inputs, Mode::Eval)
+            .map_err(|e| self.fail(format!("{e:#}")))?;
+        let state = match &logits {
+            Some(l) => {
+                let s = DrivingState::from_logits(l, &self.model.config().heads.speed_classes)
+                    .map_err(t)?;
+                if s.speed.is_some_and(|v| !v.is_finite())
+                    || s.light_stop.is_some_and(|p| !p.is_finite())
+                {
+                    return Err(self.fail("the model's driving-state heads are not finite"));
+                }
+                Some(s)
+            }
+            None => None,
+        };
+        match prediction {
             Prediction::Waypoints(wp) => {
                 let v = wp
                     .flatten_all()
@@ -321,6 +387,7 @@ impl NeuralAgent {
                 self.cilrs_control = Some(Control::from_continuous(-steer, throttle, brake));
             }
         }
+        self.state = state;
         Ok(())
     }
 }
@@ -348,6 +415,7 @@ impl Agent for NeuralAgent {
         self.waypoints.clear();
         self.cilrs_control = None;
         self.creep_state = CreepState::default();
+        self.state = None;
         self.inference = std::time::Duration::ZERO;
     }
 
@@ -391,7 +459,12 @@ impl Agent for NeuralAgent {
             ));
         }
         let speed = input.speed;
-        let creep = self.creep;
+        // A creep never pushes the ego past a light its head sees as red.
+        let red = self
+            .state
+            .as_ref()
+            .is_some_and(DrivingState::stop_for_light);
+        let creep = self.creep.filter(|_| !red);
         let control = match creep {
             Some(c) if self.creep_state.step(&c, input.time.0, input.speed.0) => {
                 // An image-only model has no LiDAR to check the box with.
@@ -412,7 +485,15 @@ impl Agent for NeuralAgent {
                     u
                 }
             }
-            _ => self.controller.step(&self.waypoints, speed),
+            _ => match &self.state {
+                // The heads give the speed, the waypoints the path.
+                Some(state) if state.speed.is_some() || red => {
+                    let desired = if red { 0.0 } else { state.speed.unwrap_or(0.0) };
+                    self.controller
+                        .step_forced(&self.waypoints, speed, MetersPerSecond(desired))
+                }
+                _ => self.controller.step(&self.waypoints, speed),
+            },
         };
         Ok(AgentOutput::new(control, self.waypoints.clone()))
     }
@@ -454,6 +535,30 @@ mod tests {
         assert!(ticks(0.0, 50.0).all(|t| !st.step(&c, t, 0.0)));
         assert!(!st.step(&c, 50.0, 1.0));
         assert!(ticks(50.05, 100.0).all(|t| !st.step(&c, t, 0.0)));
+    }
+
+    #[test]
+    fn the_heads_speed_is_the_expected_class_speed_and_a_likely_standstill_stops() {
+        use crate::model::state_head::StateLogits;
+        let dev = Device::Cpu;
+        let classes = [0.0, 2.0, 4.0, 6.0];
+        let logits = |speed: [f32; 4], light: [f32; 2]| StateLogits {
+            speed: Some(Tensor::from_vec(speed.to_vec(), (1, 4), &dev).unwrap()),
+            light: Some(Tensor::from_vec(light.to_vec(), (1, 2), &dev).unwrap()),
+        };
+        // Mostly 6 m/s, a little 4: between them, nearer 6.
+        let s = DrivingState::from_logits(&logits([-9.0, -9.0, 0.0, 2.0], [3.0, 0.0]), &classes)
+            .unwrap();
+        let v = s.speed.unwrap();
+        assert!(v > 5.0 && v < 6.0, "{v}");
+        assert!(!s.stop_for_light());
+        // The standstill class the likeliest: stop, whatever the rest says.
+        let s = DrivingState::from_logits(&logits([1.0, -9.0, 0.9, 0.9], [0.0, 3.0]), &classes)
+            .unwrap();
+        assert_eq!(s.speed, Some(0.0));
+        assert!(s.stop_for_light());
+        let p = s.light_stop.unwrap();
+        assert!((p - 1.0 / (1.0 + (-3f64).exp())).abs() < 1e-6, "{p}");
     }
 
     #[test]

@@ -1,6 +1,6 @@
 //! `tat-sumo train`: train a driving model on collected datasets.
 
-use crate::model::config::{BackboneKind, DecoderKind};
+use crate::model::config::{BackboneKind, DecoderKind, HeadsConfig};
 use crate::model::ModelConfig;
 use crate::train::{train, TrainConfig, WaypointLoss};
 use anyhow::Context;
@@ -44,6 +44,13 @@ pub struct TrainArgs {
     /// Share of routes held out for validation (by a stable hash of file name and id).
     #[arg(long, default_value_t = 0.1)]
     pub validation_share: f64,
+    /// Driving-state heads beside the waypoints (past the paper): target-speed
+    /// classes 0/2/4/6 m/s and a red-light head, trained on the expert's labels.
+    #[arg(long)]
+    pub heads: bool,
+    /// Weight of each head's cross-entropy beside the waypoint loss.
+    #[arg(long, default_value_t = 1.0, value_parser = crate::cli::finite_non_negative)]
+    pub head_loss_weight: f64,
     /// Continue from OUT/checkpoint.json.
     #[arg(long)]
     pub resume: bool,
@@ -64,10 +71,13 @@ fn parse<T: serde::de::DeserializeOwned>(
 pub fn run(args: TrainArgs) -> anyhow::Result<ExitCode> {
     let decoder: DecoderKind = parse("decoder", &args.decoder, "tat-ct, tat-rt, tet, gru, cilrs")?;
     let backbone: BackboneKind = parse("backbone", &args.backbone, "transfuser, resnet34")?;
-    let model = ModelConfig::preset(&args.preset)
+    let mut model = ModelConfig::preset(&args.preset)
         .with_context(|| format!("--preset {}", args.preset))?
         .with_decoder(decoder)
         .with_backbone(backbone);
+    if args.heads {
+        model.heads = HeadsConfig::driving();
+    }
     model.validate().context("the model config")?;
     let mut cfg = TrainConfig::for_model(&model);
     cfg.epochs = args.epochs;
@@ -76,6 +86,7 @@ pub fn run(args: TrainArgs) -> anyhow::Result<ExitCode> {
     cfg.seed = args.seed;
     cfg.max_train_samples = args.max_train_samples;
     cfg.max_val_samples = args.max_val_samples;
+    cfg.head_loss_weight = args.head_loss_weight;
     anyhow::ensure!(
         (0.0..1.0).contains(&args.validation_share),
         "--validation-share {}: expected a share in [0, 1)",

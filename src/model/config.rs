@@ -28,6 +28,41 @@ pub struct ModelConfig {
     pub lidar: LidarInput,
     pub backbone: BackboneConfig,
     pub decoder: DecoderConfig,
+    /// Driving-state heads beside the waypoints (past the paper); off when absent.
+    #[serde(default)]
+    pub heads: HeadsConfig,
+}
+
+/// Driving-state heads on the pooled feature and the target point (TransFuser++'s
+/// target-speed classes; a traffic-light head): the waypoints keep the path, these
+/// give the speed, which a regressed waypoint spacing blurs between stop and go.
+/// Past the paper; the default has none, as TAT.md.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct HeadsConfig {
+    /// The target-speed classes' speeds, m/s, ascending from 0 (empty: no speed head).
+    pub speed_classes: Vec<f64>,
+    /// A two-class head: does a red (or yellow) light ahead say stop?
+    pub light: bool,
+    /// The heads' hidden width (one ReLU layer).
+    pub hidden: usize,
+}
+
+impl HeadsConfig {
+    /// TransFuser++'s choice scaled to the expert's speeds here (cruise 6 m/s, turns
+    /// 4 m/s): classes 0, 2, 4, 6 m/s and the light head.
+    pub fn driving() -> Self {
+        HeadsConfig {
+            speed_classes: vec![0.0, 2.0, 4.0, 6.0],
+            light: true,
+            hidden: 128,
+        }
+    }
+
+    /// Whether any head is on.
+    pub fn any(&self) -> bool {
+        !self.speed_classes.is_empty() || self.light
+    }
 }
 
 /// The RGB front camera image, `[B, 3, height, width]`, values in [0, 1]; the model
@@ -267,6 +302,7 @@ impl ModelConfig {
                     max_throttle: 0.75,
                 },
             },
+            heads: HeadsConfig::default(),
         }
     }
 
@@ -401,6 +437,7 @@ impl ModelConfig {
         if d.kind != DecoderKind::Cilrs && b.kind == BackboneKind::Transfuser {
             self.validate_fusion()?;
         }
+        self.validate_heads()?;
         match d.kind {
             DecoderKind::TatCt | DecoderKind::TatRt | DecoderKind::Tet => {
                 let t = &d.tat;
@@ -449,6 +486,35 @@ impl ModelConfig {
                     );
                 }
             }
+        }
+        Ok(())
+    }
+
+    fn validate_heads(&self) -> Result<(), ModelError> {
+        let h = &self.heads;
+        if !h.any() {
+            return Ok(());
+        }
+        if self.decoder.kind == DecoderKind::Cilrs {
+            return Err(ModelError::config(
+                "heads",
+                "CILRS predicts controls; the driving-state heads are for waypoint models",
+            ));
+        }
+        if h.hidden == 0 {
+            return Err(ModelError::config("heads.hidden", "must be at least 1"));
+        }
+        let c = &h.speed_classes;
+        if !c.is_empty()
+            && (c.len() < 2
+                || c[0] != 0.0
+                || c.iter().any(|v| !v.is_finite())
+                || c.windows(2).any(|w| w[1] <= w[0]))
+        {
+            return Err(ModelError::config(
+                "heads.speed_classes",
+                format!("{c:?}: expected at least two finite speeds, ascending from 0 m/s"),
+            ));
         }
         Ok(())
     }

@@ -29,6 +29,7 @@ use super::fusion::TransfuserBackbone;
 use super::gru::GruDecoder;
 use super::layers::{SeededVarMap, SharedRng};
 use super::resnet::ResNet;
+use super::state_head::{StateHead, StateLogits};
 use super::ModelError;
 use crate::numeric::SplitMix64;
 
@@ -143,6 +144,8 @@ enum Net {
 pub struct DrivingModel {
     config: ModelConfig,
     net: Net,
+    /// The driving-state heads, when the config has any.
+    state_head: Option<StateHead>,
     /// The stream every dropout layer draws from (see [`Self::set_dropout_seed`]).
     rng: SharedRng,
     mean: Tensor,
@@ -187,12 +190,22 @@ impl DrivingModel {
                 head: head(&[image_grid])?,
             },
         };
+        let state_head = if cfg.heads.any() {
+            Some(StateHead::new(
+                &cfg.heads,
+                cfg.feature_channels(),
+                vb.clone(),
+            )?)
+        } else {
+            None
+        };
         let dev = vb.device();
         let mean = Tensor::from_slice(&IMAGENET_MEAN, (1, 3, 1, 1), dev)?.to_dtype(vb.dtype())?;
         let std = Tensor::from_slice(&IMAGENET_STD, (1, 3, 1, 1), dev)?.to_dtype(vb.dtype())?;
         Ok(Self {
             config: config.clone(),
             net,
+            state_head,
             rng,
             mean,
             std,
@@ -247,6 +260,15 @@ impl DrivingModel {
     /// Runs the model. Checks every input it needs against the config first; an
     /// input it does not need is ignored.
     pub fn forward(&self, inputs: &ModelInputs, mode: Mode) -> Result<Prediction, ModelError> {
+        Ok(self.forward_all(inputs, mode)?.0)
+    }
+
+    /// [`Self::forward`] and the driving-state heads' logits (`None` without heads).
+    pub fn forward_all(
+        &self,
+        inputs: &ModelInputs,
+        mode: Mode,
+    ) -> Result<(Prediction, Option<StateLogits>), ModelError> {
         let train = mode == Mode::Train;
         let cfg = &self.config;
         let b = check_image(inputs.image, cfg)?;
@@ -266,8 +288,9 @@ impl DrivingModel {
                     model: "CILRS",
                 })?;
                 let branch = command_branches(command, b, cfg.decoder.cilrs.branches)?;
-                Ok(Prediction::Controls(
-                    c.forward(&image, speed, &branch, train)?,
+                Ok((
+                    Prediction::Controls(c.forward(&image, speed, &branch, train)?),
+                    None,
                 ))
             }
             Net::Transfuser { backbone, head } => {
@@ -282,29 +305,32 @@ impl DrivingModel {
                 )?;
                 let target = self.target(inputs, b)?;
                 let (im, li) = backbone.forward(&image, lidar, train)?;
+                // Transfuser sums the two pooled vectors.
+                let pooled = || -> candle_core::Result<Tensor> { pool(&im)? + pool(&li)? };
+                let state = self.heads(pooled, target)?;
                 let w = match head {
                     WaypointHead::Tat(tat) => {
                         let memory = match cfg.backbone.fusion {
-                            FeatureFusion::Sum => tokens(&(im + li)?)?,
+                            FeatureFusion::Sum => tokens(&(&im + &li)?)?,
                             FeatureFusion::Concat => Tensor::cat(&[tokens(&im)?, tokens(&li)?], 1)?,
                         };
                         tat.forward(&memory, target, self.teacher(inputs, b)?, train)?
                     }
-                    // Transfuser sums the two pooled vectors.
-                    WaypointHead::Gru(gru) => gru.forward(&(pool(&im)? + pool(&li)?)?, target)?,
+                    WaypointHead::Gru(gru) => gru.forward(&pooled()?, target)?,
                 };
-                Ok(Prediction::Waypoints(w))
+                Ok((Prediction::Waypoints(w), state))
             }
             Net::Image { trunk, head } => {
                 let target = self.target(inputs, b)?;
                 let [.., map] = trunk.forward_stages(&image, train)?;
+                let state = self.heads(|| pool(&map), target)?;
                 let w = match head {
                     WaypointHead::Tat(tat) => {
                         tat.forward(&tokens(&map)?, target, self.teacher(inputs, b)?, train)?
                     }
                     WaypointHead::Gru(gru) => gru.forward(&pool(&map)?, target)?,
                 };
-                Ok(Prediction::Waypoints(w))
+                Ok((Prediction::Waypoints(w), state))
             }
         }
     }
@@ -325,6 +351,18 @@ impl DrivingModel {
                 "decoder.kind",
                 "CILRS predicts controls, not waypoints",
             )),
+        }
+    }
+
+    /// The heads' logits on the pooled feature (computed only when there are heads).
+    fn heads(
+        &self,
+        pooled: impl FnOnce() -> candle_core::Result<Tensor>,
+        target: &Tensor,
+    ) -> candle_core::Result<Option<StateLogits>> {
+        match &self.state_head {
+            Some(h) => Ok(Some(h.forward(&pooled()?, target)?)),
+            None => Ok(None),
         }
     }
 

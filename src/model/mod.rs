@@ -59,6 +59,7 @@ pub mod gru;
 pub mod kernels;
 mod layers;
 pub mod resnet;
+pub mod state_head;
 pub mod weights;
 
 #[cfg(test)]

@@ -599,3 +599,62 @@ fn compact_preset_cost() {
     // transformers (8 layers over 128 tokens at up to 512 wide).
     assert!((15.0..=30.0).contains(&paper.gflops()), "{paper:?}");
 }
+
+/// The driving-state heads: logits of the configured shapes on both backbones, the
+/// waypoints unchanged by their presence (same seed, same graph otherwise), through
+/// save and load, and refused on CILRS or with classes that do not start at 0.
+#[test]
+fn driving_state_heads_have_their_shapes_and_survive_save_and_load() {
+    let dev = Device::Cpu;
+    for backbone in [BackboneKind::Transfuser, BackboneKind::Resnet34] {
+        let mut cfg = tiny(DecoderKind::TatCt).with_backbone(backbone);
+        cfg.heads = config::HeadsConfig::driving();
+        cfg.heads.hidden = 8;
+        let (model, varmap) = DrivingModel::init(&cfg, &dev, 3).unwrap();
+        let data = batch(&cfg, 3, 9);
+        let (pred, state) = model.forward_all(&inputs(&data), Mode::Eval).unwrap();
+        let state = state.expect("heads configured");
+        assert_eq!(state.speed.as_ref().unwrap().dims(), &[3, 4]);
+        assert_eq!(state.light.as_ref().unwrap().dims(), &[3, 2]);
+        assert_eq!(pred.waypoints().unwrap().dims(), &[3, 4, 2]);
+
+        let dir = tempfile::tempdir().unwrap();
+        weights::save(dir.path(), &cfg, &varmap).unwrap();
+        let (loaded, _) = weights::load(dir.path(), &dev).unwrap();
+        assert_eq!(loaded.config().heads, cfg.heads);
+        let (_, again) = loaded.forward_all(&inputs(&data), Mode::Eval).unwrap();
+        let diff = (state.speed.unwrap() - again.unwrap().speed.unwrap())
+            .unwrap()
+            .abs()
+            .unwrap()
+            .max_all()
+            .unwrap()
+            .to_scalar::<f32>()
+            .unwrap();
+        assert!(diff < 1e-6, "{diff}");
+    }
+    let plain = tiny(DecoderKind::TatCt);
+    let (model, _) = DrivingModel::init(&plain, &dev, 3).unwrap();
+    let (_, none) = model
+        .forward_all(&inputs(&batch(&plain, 1, 1)), Mode::Eval)
+        .unwrap();
+    assert!(none.is_none());
+
+    let mut cilrs = tiny(DecoderKind::Cilrs);
+    cilrs.heads = config::HeadsConfig::driving();
+    assert!(cilrs.validate().unwrap_err().to_string().contains("heads"));
+    let mut bad = tiny(DecoderKind::TatCt);
+    bad.heads = config::HeadsConfig::driving();
+    bad.heads.speed_classes = vec![1.0, 2.0];
+    let e = bad.validate().unwrap_err().to_string();
+    assert!(e.contains("heads.speed_classes"), "{e}");
+}
+
+/// A config.json written before the heads existed still loads, with none.
+#[test]
+fn a_config_without_heads_has_none() {
+    let mut v = serde_json::to_value(ModelConfig::compact()).unwrap();
+    v.as_object_mut().unwrap().remove("heads");
+    let cfg: ModelConfig = serde_json::from_value(v).unwrap();
+    assert!(!cfg.heads.any());
+}

@@ -71,6 +71,54 @@ pub struct Sample {
     /// The expert's control as CILRS predicts it: CARLA's steer (positive right),
     /// throttle, brake (0 or 1).
     pub control: [f32; 3],
+    /// The driving-state heads' labels; `None` for frames logged before the expert's
+    /// labels were.
+    pub state: Option<StateLabels>,
+}
+
+/// A light this close ahead (metres to its stop point along the route) that tells
+/// the expert to stop is the light head's "stop": near enough that the camera shows
+/// its head as more than a pixel or two at 128 px, and past the ~5 m the expert
+/// needs to stop from its cruise speed.
+pub const LIGHT_LABEL_RANGE_M: f64 = 25.0;
+
+/// The driving-state labels of a sample, from the expert's privileged ones.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct StateLabels {
+    /// The speed the expert aims at, m/s: its target speed, or 0 when its own plan
+    /// stops (the waypoint controller brakes on it).
+    pub speed: f32,
+    /// A red or yellow light within [`LIGHT_LABEL_RANGE_M`] tells it to stop.
+    pub light_stop: bool,
+}
+
+impl StateLabels {
+    /// The labels of a logged frame, if it has the expert's.
+    pub fn of(frame: &Frame) -> Option<StateLabels> {
+        let e = frame.expert.as_ref()?;
+        let c = crate::control::ControllerConfig::default();
+        let planned = match frame.waypoints.as_slice() {
+            [a, b, ..] => (b - a).norm() * c.waypoint_rate_hz,
+            _ => 0.0,
+        };
+        let speed = if planned < c.brake_speed {
+            0.0
+        } else {
+            e.target_speed
+        };
+        Some(StateLabels {
+            speed: speed as f32,
+            light_stop: e.light_stop_m.is_some_and(|d| d <= LIGHT_LABEL_RANGE_M),
+        })
+    }
+
+    /// The index of the class (of ascending `classes`, m/s) nearest to the speed.
+    pub fn speed_class(&self, classes: &[f64]) -> usize {
+        let v = f64::from(self.speed);
+        (0..classes.len())
+            .min_by(|&a, &b| (classes[a] - v).abs().total_cmp(&(classes[b] - v).abs()))
+            .unwrap_or(0)
+    }
 }
 
 /// Which part of the data.
@@ -250,12 +298,87 @@ impl SampleSet {
                 f.control.throttle as f32,
                 f32::from(u8::from(f.control.brake)),
             ],
+            state: StateLabels::of(f),
         }
+    }
+
+    /// How many samples lack the expert's labels (frames logged before them).
+    pub fn unlabelled(&self) -> usize {
+        self.items
+            .iter()
+            .filter(|i| i.frame.expert.is_none())
+            .count()
     }
 
     /// Route id and tick of sample `i` (for reports).
     pub fn describe(&self, i: usize) -> (String, u64) {
         let f = &self.items[i].frame;
         (f.route_id.clone(), f.tick)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::dataset::{ExpertLabels, HazardKind};
+
+    fn frame(spacing: f64, target_speed: f64, light_stop_m: Option<f64>) -> Frame {
+        use crate::world::{Ego, World};
+        let mut f = Frame {
+            route_id: "0".into(),
+            tick: 0,
+            world: World {
+                time: crate::units::Seconds(0.0),
+                ego: Ego {
+                    pose: Pose2::new(0.0, 0.0, 0.0),
+                    speed: 0.0,
+                    length: 4.5,
+                    width: 2.0,
+                    height: 1.5,
+                },
+                actors: Vec::new(),
+                lights: BTreeMap::new(),
+            },
+            target: Point2::new(10.0, 0.0),
+            command: RoadOption::LaneFollow,
+            control: crate::control::Control::STOP,
+            waypoints: Vec::new(),
+            sensor_seed: 0,
+            digest: String::new(),
+            expert: None,
+        };
+        f.waypoints = (1..=4)
+            .map(|k| Point2::new(spacing * k as f64, 0.0))
+            .collect();
+        f.expert = Some(ExpertLabels {
+            target_speed,
+            hazard: light_stop_m.map(|_| HazardKind::RedLight),
+            light_stop_m,
+        });
+        f
+    }
+
+    #[test]
+    fn labels_are_the_target_speed_unless_the_plan_stops_and_near_lights() {
+        // 2 m apart at 2 Hz: the plan drives 4 m/s; the label is the target, 6.
+        let l = StateLabels::of(&frame(2.0, 6.0, None)).unwrap();
+        assert_eq!((l.speed, l.light_stop), (6.0, false));
+        assert_eq!(l.speed_class(&[0.0, 2.0, 4.0, 6.0]), 3);
+        // Waypoints bunched (0.1 m: 0.2 m/s, the controller brakes): 0.
+        let l = StateLabels::of(&frame(0.1, 2.5, Some(3.0))).unwrap();
+        assert_eq!((l.speed, l.light_stop), (0.0, true));
+        assert_eq!(l.speed_class(&[0.0, 2.0, 4.0, 6.0]), 0);
+        // A red light farther than the range is not the head's "stop".
+        let far = StateLabels::of(&frame(2.0, 5.0, Some(LIGHT_LABEL_RANGE_M + 1.0))).unwrap();
+        assert!(!far.light_stop);
+        assert_eq!(
+            far.speed_class(&[0.0, 2.0, 4.0, 6.0]),
+            2,
+            "5 m/s is as near 4 as 6: the tie goes to the slower class"
+        );
+        // No labels logged: none.
+        let mut old = frame(2.0, 6.0, None);
+        old.expert = None;
+        assert_eq!(StateLabels::of(&old), None);
     }
 }

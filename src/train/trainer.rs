@@ -9,9 +9,10 @@
 //! Samples are rendered on the fly by a second thread while the model trains on the
 //! previous batch. Units: waypoints in metres, ego frame.
 
-use super::samples::{Sample, SampleConfig, SampleSet, Split, WAYPOINTS};
-use crate::model::config::DecoderKind;
+use super::samples::{Sample, SampleConfig, SampleSet, Split, StateLabels, WAYPOINTS};
+use crate::model::config::{DecoderKind, HeadsConfig};
 use crate::model::kernels::AdamW;
+use crate::model::state_head::StateLogits;
 use crate::model::weights::{load_weights, save};
 use crate::model::{DrivingModel, Mode, ModelConfig, ModelError, ModelInputs, Prediction};
 use candle_core::{DType, Device, Tensor};
@@ -53,6 +54,14 @@ pub struct TrainConfig {
     /// validation samples; `None`: all.
     pub max_train_samples: Option<usize>,
     pub max_val_samples: Option<usize>,
+    /// Weight of each driving-state head's cross-entropy beside the waypoint loss
+    /// (models with [`crate::model::config::HeadsConfig`] heads).
+    #[serde(default = "one")]
+    pub head_loss_weight: f64,
+}
+
+fn one() -> f64 {
+    1.0
 }
 
 impl TrainConfig {
@@ -79,6 +88,7 @@ impl TrainConfig {
             },
             max_train_samples: None,
             max_val_samples: None,
+            head_loss_weight: 1.0,
         }
     }
 
@@ -110,6 +120,15 @@ pub struct EpochRow {
     pub val_fde: f64,
     pub train_samples_per_s: f64,
     pub seconds: f64,
+    /// Validation accuracy of the speed and light heads (NaN without them).
+    #[serde(default = "nan", deserialize_with = "null_as_nan")]
+    pub val_speed_acc: f64,
+    #[serde(default = "nan", deserialize_with = "null_as_nan")]
+    pub val_light_acc: f64,
+}
+
+fn nan() -> f64 {
+    f64::NAN
 }
 
 /// `checkpoint.json`.
@@ -162,9 +181,16 @@ struct Batch {
     command: Tensor,
     /// CILRS's targets: CARLA steer (positive right), throttle, brake.
     control: Tensor,
+    /// The heads' classes `[B]` (u32), when the model has the head.
+    speed_class: Option<Tensor>,
+    light: Option<Tensor>,
 }
 
-fn batch(samples: &[Sample], device: &Device) -> Result<Batch, candle_core::Error> {
+fn batch(
+    samples: &[Sample],
+    heads: &HeadsConfig,
+    device: &Device,
+) -> Result<Batch, candle_core::Error> {
     let b = samples.len();
     let side = |len: usize, ch: usize| ((len / ch) as f64).sqrt() as usize;
     let (ih, bh) = (
@@ -214,6 +240,21 @@ fn batch(samples: &[Sample], device: &Device) -> Result<Batch, candle_core::Erro
         (b, 3),
         device,
     )?;
+    // Samples without labels were refused before training (`train`).
+    let labels = |f: &dyn Fn(&StateLabels) -> u32| {
+        let v: Vec<u32> = samples
+            .iter()
+            .map(|s| s.state.as_ref().map_or(0, f))
+            .collect();
+        Tensor::from_vec(v, b, device)
+    };
+    let speed_class = (!heads.speed_classes.is_empty())
+        .then(|| labels(&|l| l.speed_class(&heads.speed_classes) as u32))
+        .transpose()?;
+    let light = heads
+        .light
+        .then(|| labels(&|l| u32::from(l.light_stop)))
+        .transpose()?;
     Ok(Batch {
         image,
         lidar,
@@ -222,17 +263,62 @@ fn batch(samples: &[Sample], device: &Device) -> Result<Batch, candle_core::Erro
         speed,
         command,
         control,
+        speed_class,
+        light,
     })
 }
 
-/// The loss of a batch, and the per-sample ADE and FDE sums (metres) when the model
-/// predicts waypoints.
+/// What a batch's loss was made of: the loss, the per-sample ADE and FDE sums
+/// (metres) when the model predicts waypoints, and the heads' correct predictions.
+struct BatchLoss {
+    loss: Tensor,
+    ade: f64,
+    fde: f64,
+    speed_correct: usize,
+    light_correct: usize,
+}
+
+/// The loss of a batch: the waypoint (or control) loss plus `head_weight` × the
+/// cross-entropy of each driving-state head.
 fn loss_of(
     model: &DrivingModel,
     b: &Batch,
     mode: Mode,
     loss: WaypointLoss,
-) -> Result<(Tensor, f64, f64), TrainError> {
+    head_weight: f64,
+) -> Result<BatchLoss, TrainError> {
+    let (base, ade, fde, state) = waypoint_loss(model, b, mode, loss)?;
+    let mut total = base;
+    let (mut speed_correct, mut light_correct) = (0, 0);
+    if let Some(state) = state {
+        for (logits, labels, correct) in [
+            (&state.speed, &b.speed_class, &mut speed_correct),
+            (&state.light, &b.light, &mut light_correct),
+        ] {
+            if let (Some(logits), Some(labels)) = (logits, labels) {
+                let ce = candle_nn::loss::cross_entropy(logits, labels)?;
+                total = (total + (ce * head_weight)?)?;
+                let hit = logits.argmax(1)?.eq(labels)?.to_dtype(DType::F32)?;
+                *correct = hit.sum_all()?.to_scalar::<f32>()? as usize;
+            }
+        }
+    }
+    Ok(BatchLoss {
+        loss: total,
+        ade,
+        fde,
+        speed_correct,
+        light_correct,
+    })
+}
+
+/// The waypoint (or CILRS control) loss, ADE and FDE sums, and the heads' logits.
+fn waypoint_loss(
+    model: &DrivingModel,
+    b: &Batch,
+    mode: Mode,
+    loss: WaypointLoss,
+) -> Result<(Tensor, f64, f64, Option<StateLogits>), TrainError> {
     let mut inputs = ModelInputs::new(&b.image)
         .lidar(&b.lidar)
         .target(&b.target)
@@ -241,7 +327,8 @@ fn loss_of(
     if mode == Mode::Train && model.config().decoder.kind == DecoderKind::TatRt {
         inputs = inputs.teacher(&b.waypoints);
     }
-    match model.forward(&inputs, mode)? {
+    let (prediction, state) = model.forward_all(&inputs, mode)?;
+    match prediction {
         Prediction::Waypoints(w) => {
             let diff = (w - &b.waypoints)?;
             let dist = (diff.sqr()?.sum(2)? + 1e-12)?.sqrt()?; // [B, Z]
@@ -256,7 +343,7 @@ fn loss_of(
                 .map(|r| r.iter().sum::<f64>() / r.len() as f64)
                 .sum();
             let fde: f64 = d.iter().map(|r| r.last().copied().unwrap_or(0.0)).sum();
-            Ok((l, ade, fde))
+            Ok((l, ade, fde, state))
         }
         Prediction::Controls(c) => {
             let pred =
@@ -265,7 +352,7 @@ fn loss_of(
             let ls = (c.speed.reshape(b.speed.shape())? - &b.speed)?
                 .abs()?
                 .mean_all()?;
-            Ok(((l + (ls * 0.05)?)?, 0.0, 0.0))
+            Ok(((l + (ls * 0.05)?)?, 0.0, 0.0, None))
         }
     }
 }
@@ -302,6 +389,17 @@ pub fn train(
         validation = val_set.len(),
         "samples"
     );
+    let unlabelled = train_set.unlabelled() + val_set.unlabelled();
+    if model_cfg.heads.any() && unlabelled > 0 {
+        return Err(TrainError::Bad(format!(
+            "{unlabelled} samples of {} have no expert labels (logged before them): the \
+             driving-state heads need data collected by this version of `tat-sumo collect`",
+            data.iter()
+                .map(|d| d.display().to_string())
+                .collect::<Vec<_>>()
+                .join(", ")
+        )));
+    }
     let device = Device::Cpu;
     let (model, varmap) = DrivingModel::init(model_cfg, &device, cfg.seed)?;
     let ckpt_path = out.join("checkpoint.json");
@@ -370,9 +468,10 @@ pub fn train(
                 }
             });
             for samples in rx {
-                let b = batch(&samples, &device)?;
+                let b = batch(&samples, &model_cfg.heads, &device)?;
                 let v = crate::model::kernels::on_pool(|| -> Result<f64, TrainError> {
-                    let (loss, _, _) = loss_of(&model, &b, Mode::Train, cfg.loss)?;
+                    let loss =
+                        loss_of(&model, &b, Mode::Train, cfg.loss, cfg.head_loss_weight)?.loss;
                     let v = loss.to_dtype(DType::F64)?.to_scalar::<f64>()?;
                     if !v.is_finite() {
                         return Err(TrainError::Bad(format!(
@@ -396,16 +495,18 @@ pub fn train(
             pb.finish_and_clear();
         }
         let train_s = start.elapsed().as_secs_f64();
-        let (val_loss, val_ade, val_fde) = validate(&model, &val_set, cfg)?;
+        let val = validate(&model, &val_set, cfg)?;
         let row = EpochRow {
             epoch: epoch + 1,
             lr,
             train_loss: loss_sum / seen.max(1) as f64,
-            val_loss,
-            val_ade,
-            val_fde,
+            val_loss: val.loss,
+            val_ade: val.ade,
+            val_fde: val.fde,
             train_samples_per_s: seen as f64 / train_s.max(1e-9),
             seconds: start.elapsed().as_secs_f64(),
+            val_speed_acc: val.speed_acc,
+            val_light_acc: val.light_acc,
         };
         tracing::info!(
             "epoch {}/{}: train loss {:.4}, val loss {:.4}, ADE {:.3} m, FDE {:.3} m, {:.1} samples/s",
@@ -417,6 +518,14 @@ pub fn train(
             row.val_fde,
             row.train_samples_per_s
         );
+        if model_cfg.heads.any() {
+            tracing::info!(
+                "epoch {}: validation accuracy speed {:.3}, light {:.3}",
+                row.epoch,
+                row.val_speed_acc,
+                row.val_light_acc
+            );
+        }
         save(out, model_cfg, &varmap)?;
         write_rig(out, train_set.rig())?;
         // Best by validation ADE; by training loss when there is no validation split.
@@ -443,30 +552,53 @@ pub fn train(
     Ok(ckpt.rows)
 }
 
-/// Validation loss, ADE and FDE (NaN with no validation samples).
+/// Validation loss, ADE, FDE and the heads' accuracies (NaN with no validation
+/// samples, or without the head).
+struct Validation {
+    loss: f64,
+    ade: f64,
+    fde: f64,
+    speed_acc: f64,
+    light_acc: f64,
+}
+
 fn validate(
     model: &DrivingModel,
     set: &SampleSet,
     cfg: &TrainConfig,
-) -> Result<(f64, f64, f64), TrainError> {
+) -> Result<Validation, TrainError> {
     let n = set.len().min(cfg.max_val_samples.unwrap_or(usize::MAX));
-    if n == 0 {
-        return Ok((f64::NAN, f64::NAN, f64::NAN));
-    }
-    let (mut loss, mut ade, mut fde) = (0.0, 0.0, 0.0);
+    let heads = &model.config().heads;
+    let mut v = Validation {
+        loss: 0.0,
+        ade: 0.0,
+        fde: 0.0,
+        speed_acc: 0.0,
+        light_acc: 0.0,
+    };
     let device = Device::Cpu;
     let idx: Vec<usize> = (0..n).collect();
     for chunk in idx.chunks(cfg.batch_size.max(1)) {
         let samples: Vec<Sample> = chunk.iter().map(|&i| set.sample(i, None)).collect();
-        let b = batch(&samples, &device)?;
-        let (l, a, f) =
-            crate::model::kernels::on_pool(|| loss_of(model, &b, Mode::Eval, cfg.loss))?;
-        loss += l.to_dtype(DType::F64)?.to_scalar::<f64>()? * samples.len() as f64;
-        ade += a;
-        fde += f;
+        let b = batch(&samples, heads, &device)?;
+        let l = crate::model::kernels::on_pool(|| {
+            loss_of(model, &b, Mode::Eval, cfg.loss, cfg.head_loss_weight)
+        })?;
+        v.loss += l.loss.to_dtype(DType::F64)?.to_scalar::<f64>()? * samples.len() as f64;
+        v.ade += l.ade;
+        v.fde += l.fde;
+        v.speed_acc += l.speed_correct as f64;
+        v.light_acc += l.light_correct as f64;
     }
-    let n = n as f64;
-    Ok((loss / n, ade / n, fde / n))
+    let n = n as f64; // 0 gives NaN throughout
+    let per = |x: f64, on: bool| if on { x / n } else { f64::NAN };
+    Ok(Validation {
+        loss: v.loss / n,
+        ade: v.ade / n,
+        fde: v.fde / n,
+        speed_acc: per(v.speed_acc, !heads.speed_classes.is_empty()),
+        light_acc: per(v.light_acc, heads.light),
+    })
 }
 
 /// The rig the samples were rendered with, beside the weights (the agent renders
