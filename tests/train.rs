@@ -198,6 +198,47 @@ fn train_resume_and_drive_with_the_model() {
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(err.contains("no expert labels"), "{err}");
 
+    // DAgger: the trained model drives with the expert beside it; the frames carry
+    // the expert's plan and labels, the index says so, and they train.
+    let dagger = tmp.path().join("dagger");
+    ok(tat_sumo()
+        .args(["collect", "--no-traffic", "--events-per-km", "0"])
+        .args(["--learner", "tat-ct", "--model"])
+        .arg(&model)
+        .arg("--out")
+        .arg(&dagger)
+        .arg("--routes")
+        .arg(one_route(tmp.path())));
+    let ds = tat_sumo::dataset::Dataset::open(&dagger).unwrap();
+    assert_eq!(ds.index.driver, "dagger-tat-ct");
+    assert_eq!(
+        ds.index.waypoint_targets,
+        tat_sumo::dataset::WaypointTargets::ExpertPlan
+    );
+    let frames = ds.route_frames(0).unwrap();
+    assert!(!frames.is_empty());
+    assert!(frames
+        .iter()
+        .all(|f| f.waypoints.len() == 4 && f.expert.is_some()));
+    let set = tat_sumo::train::samples::SampleSet::open(
+        std::slice::from_ref(&dagger),
+        tat_sumo::train::samples::Split::Train,
+        &tat_sumo::train::samples::SampleConfig {
+            validation_share: 0.0,
+            image_px: 128,
+            bev_px: 128,
+            ..Default::default()
+        },
+    )
+    .unwrap();
+    assert_eq!(set.len(), frames.len(), "every DAgger frame is a sample");
+    let s = set.sample(0, None);
+    let w = frames[0].waypoints[1];
+    assert!(
+        (s.waypoints[1][0] as f64 - w.x).abs() < 1e-4
+            && (s.waypoints[1][1] as f64 - w.y).abs() < 1e-4
+    );
+
     // A model folder without its rig is refused with the file named.
     std::fs::remove_file(model.join("rig.json")).unwrap();
     let bad = tat_sumo()

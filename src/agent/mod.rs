@@ -5,6 +5,8 @@
 //!   junction speeds, gaps, pedestrians, lights, stop signs, yielding); its
 //!   waypoints are the training targets.
 //! - [`neural`]: trained models (TAT, GRU, CILRS) driving from the sensors.
+//! - [`dagger`]: a learned agent driving with the expert beside it, labelling the
+//!   states it visits (DAgger's data collection).
 //! - [`AgentKind`], [`AgentSpec`], [`build`]: which agent a name means, and the one
 //!   place that makes agents.
 //!
@@ -15,6 +17,7 @@
 //! y left, metres, origin at the ego's centre); the world it may see is in the net's
 //! frame.
 
+pub mod dagger;
 pub mod expert;
 mod kind;
 pub mod neural;

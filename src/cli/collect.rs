@@ -1,9 +1,11 @@
 //! `tat-sumo collect`: the expert drives route files; its frames are logged as a
-//! dataset for training.
+//! dataset for training. With `--learner`, a learned agent drives and the expert
+//! beside it labels the states it visits (DAgger; `agent::dagger`).
 
 use super::drive::{batch_config, DriveArgs};
 use crate::dataset::{
-    read_frames, Dataset, DatasetIndex, FrameLogger, RouteEntry, FORMAT, FRAME_EVERY_TICKS,
+    read_frames, Dataset, DatasetIndex, FrameLogger, RouteEntry, WaypointTargets, FORMAT,
+    FRAME_EVERY_TICKS,
 };
 use crate::eval::batch::run_batch_observed;
 use crate::sensors::{SceneConfig, Sensing, SensorRig};
@@ -31,6 +33,14 @@ pub struct CollectArgs {
     /// Continue a stopped collection: routes already logged are skipped.
     #[arg(long)]
     pub resume: bool,
+    /// DAgger: this learned agent drives (the expert takes over when it is stuck or
+    /// off the route), and the expert labels every frame; the frames' waypoints are
+    /// the expert's plan.
+    #[arg(long, value_enum)]
+    pub learner: Option<crate::agent::AgentKind>,
+    /// The learner's model directory (default: `models/<learner>`).
+    #[arg(long, requires = "learner")]
+    pub model: Option<PathBuf>,
     #[command(flatten)]
     pub drive: DriveArgs,
 }
@@ -67,6 +77,22 @@ pub fn collect(args: CollectArgs) -> anyhow::Result<ExitCode> {
     let scene_cfg = SceneConfig::default();
     let rig = SensorRig::default();
     let errors = Arc::new(Mutex::new(Vec::<String>::new()));
+    let learner_spec = args.learner.map(|kind| crate::agent::AgentSpec {
+        kind,
+        model: args.model.clone(),
+        creep: true,
+    });
+    if learner_spec.as_ref().is_some_and(|s| !s.kind.is_neural()) {
+        bail!("--learner expert: the learner is a trained model; the expert labels without it");
+    }
+    let learner = match &learner_spec {
+        Some(spec) => Some(crate::agent::factory(spec.clone())?),
+        None => None,
+    };
+    let (driver, waypoint_targets) = match &learner_spec {
+        Some(s) => (format!("dagger-{}", s.kind), WaypointTargets::ExpertPlan),
+        None => ("expert".to_string(), WaypointTargets::DrivenPath),
+    };
     let mut entries = Vec::new();
     let mut stems = std::collections::BTreeSet::new();
     for routes_path in &args.routes {
@@ -108,6 +134,7 @@ pub fn collect(args: CollectArgs) -> anyhow::Result<ExitCode> {
         // A collection without --resume makes the dataset anew.
         cfg.force = !args.resume;
         cfg.events.pinned = crate::scenario::events::read_scenarios(routes_path)?;
+        cfg.model = learner_spec.as_ref().and_then(|s| s.model_dir());
         let make_observer =
             |_: usize, spec: &crate::scenario::RouteSpec| -> Box<dyn TickObserver> {
                 let path = frames_dir.join(format!("{}.jsonl.gz", file_name(&spec.id)));
@@ -119,7 +146,15 @@ pub fn collect(args: CollectArgs) -> anyhow::Result<ExitCode> {
                 ))
             };
         let make_agent = || -> Box<dyn crate::agent::Agent> {
-            Box::new(crate::agent::expert::ExpertAgent::default())
+            let expert = crate::agent::expert::ExpertAgent::default();
+            match &learner {
+                Some(make) => Box::new(crate::agent::dagger::DaggerAgent::new(
+                    make(),
+                    expert,
+                    Default::default(),
+                )),
+                None => Box::new(expert),
+            }
         };
         let results = run_batch_observed(&cfg, &make_agent, &make_observer, &|rec, _, _, _| {
             eprintln!(
@@ -161,6 +196,8 @@ pub fn collect(args: CollectArgs) -> anyhow::Result<ExitCode> {
                 rig: rig.clone(),
                 frame_every_ticks: FRAME_EVERY_TICKS,
                 routes: entries.clone(),
+                driver: driver.clone(),
+                waypoint_targets,
             },
         )?;
     }

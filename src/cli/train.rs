@@ -51,6 +51,10 @@ pub struct TrainArgs {
     /// Weight of each head's cross-entropy beside the waypoint loss.
     #[arg(long, default_value_t = 1.0, value_parser = crate::cli::finite_non_negative)]
     pub head_loss_weight: f64,
+    /// Of each run of consecutive standstill frames (ego and expert's plan standing),
+    /// keep every N-th (1: all).
+    #[arg(long, default_value_t = 1, value_parser = crate::cli::at_least_one)]
+    pub standstill_every: usize,
     /// Continue from OUT/checkpoint.json.
     #[arg(long)]
     pub resume: bool,
@@ -93,6 +97,7 @@ pub fn run(args: TrainArgs) -> anyhow::Result<ExitCode> {
         args.validation_share
     );
     cfg.samples.validation_share = args.validation_share;
+    cfg.samples.standstill_every = args.standstill_every;
     if let Some(l) = &args.loss {
         cfg.loss = parse::<WaypointLoss>("loss", l, "l2, l1")?;
     }

@@ -114,6 +114,28 @@ pub struct DatasetIndex {
     pub rig: SensorRig,
     pub frame_every_ticks: u64,
     pub routes: Vec<RouteEntry>,
+    /// Who drove (`expert`, or `dagger-<agent>`: a learner with the expert beside it).
+    #[serde(default = "expert")]
+    pub driver: String,
+    /// What the training waypoints of its frames are.
+    #[serde(default)]
+    pub waypoint_targets: WaypointTargets,
+}
+
+fn expert() -> String {
+    "expert".into()
+}
+
+/// The waypoints a model learns from a dataset's frames.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum WaypointTargets {
+    /// The ego's own positions at the next frames: the expert drove (Transfuser).
+    #[default]
+    DrivenPath,
+    /// The expert's planned waypoints logged with each frame: a learner drove and
+    /// its path is no target (DAgger).
+    ExpertPlan,
 }
 
 /// What goes wrong reading or writing a dataset.

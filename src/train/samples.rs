@@ -11,7 +11,7 @@
 //! of view (focal length scaled with the image), the BEV keeps its 32 m × 32 m
 //! (pixels per metre scaled). Frames: ego frame x forward, y left, metres.
 
-use crate::dataset::{Dataset, DatasetError, Frame, FRAME_SENSORS};
+use crate::dataset::{Dataset, DatasetError, Frame, WaypointTargets, FRAME_SENSORS};
 use crate::geom::{Point2, Pose2};
 use crate::scenario::route_planner::RoadOption;
 use crate::sensors::{Sensing, SensorRig};
@@ -40,6 +40,45 @@ pub struct SampleConfig {
     pub augment_max_shift_m: f64,
     /// Routes whose hash falls in this share go to validation.
     pub validation_share: f64,
+    /// Of each run of consecutive standstill frames (the ego standing and the
+    /// expert's plan standing too: waiting at a light, in a queue, at the route's
+    /// end), keep every this-many-th (1: all). Such runs are the same picture over and
+    /// over and outweigh the moments that matter, the stops and the starts.
+    #[serde(default = "every_one")]
+    pub standstill_every: usize,
+}
+
+fn every_one() -> usize {
+    1
+}
+
+/// Whether the expert's plan logged with a frame stands: the speed its first two
+/// waypoints ask of the waypoint controller is one it brakes on.
+fn plan_stands(f: &Frame) -> bool {
+    let c = crate::control::ControllerConfig::default();
+    let planned = match f.waypoints.as_slice() {
+        [a, b, ..] => (b - a).norm() * c.waypoint_rate_hz,
+        _ => 0.0,
+    };
+    planned < c.brake_speed
+}
+
+/// Whether a frame is a standstill: the ego stands and the expert's plan too.
+fn is_standstill(f: &Frame) -> bool {
+    f.world.ego.speed < 0.1 && plan_stands(f)
+}
+
+/// Which of a route's frames to keep: of each run of consecutive standstills the
+/// first and then every `every`-th; every other frame.
+fn standstill_kept(frames: &[Frame], every: usize) -> Vec<bool> {
+    let mut run = 0usize;
+    frames
+        .iter()
+        .map(|f| {
+            run = if is_standstill(f) { run + 1 } else { 0 };
+            run == 0 || (run - 1) % every.max(1) == 0
+        })
+        .collect()
 }
 
 impl Default for SampleConfig {
@@ -51,6 +90,7 @@ impl Default for SampleConfig {
             augment_max_rotation_deg: 10.0,
             augment_max_shift_m: 1.0,
             validation_share: 0.1,
+            standstill_every: 1,
         }
     }
 }
@@ -96,12 +136,7 @@ impl StateLabels {
     /// The labels of a logged frame, if it has the expert's.
     pub fn of(frame: &Frame) -> Option<StateLabels> {
         let e = frame.expert.as_ref()?;
-        let c = crate::control::ControllerConfig::default();
-        let planned = match frame.waypoints.as_slice() {
-            [a, b, ..] => (b - a).norm() * c.waypoint_rate_hz,
-            _ => 0.0,
-        };
-        let speed = if planned < c.brake_speed {
+        let speed = if plan_stands(frame) {
             0.0
         } else {
             e.target_speed
@@ -128,7 +163,9 @@ pub enum Split {
     Validation,
 }
 
-/// A usable frame: one with four later frames of the same route 0.5 s apart.
+/// A usable frame: one with four later frames of the same route 0.5 s apart (the
+/// driven path), or with the expert's four planned waypoints (DAgger data); `future`
+/// holds those positions in the net's frame.
 #[derive(Clone, Debug)]
 struct Item {
     frame: Frame,
@@ -198,7 +235,26 @@ impl SampleSet {
                 }
                 let frames = ds.route_frames(i)?;
                 let step = ds.index.frame_every_ticks;
+                if ds.index.waypoint_targets == WaypointTargets::ExpertPlan {
+                    for f in frames.iter().filter(|f| f.waypoints.len() == WAYPOINTS) {
+                        let pose = f.world.ego.pose;
+                        let mut future = [Point2::origin(); WAYPOINTS];
+                        for (w, p) in future.iter_mut().zip(&f.waypoints) {
+                            *w = pose.ego_to_world(*p);
+                        }
+                        items.push(Item {
+                            frame: f.clone(),
+                            future,
+                            net: key.clone(),
+                        });
+                    }
+                    continue;
+                }
+                let keep = standstill_kept(&frames, cfg.standstill_every);
                 for (k, f) in frames.iter().enumerate() {
+                    if !keep[k] {
+                        continue;
+                    }
                     let later = &frames[k + 1..frames.len().min(k + 1 + WAYPOINTS)];
                     if later.len() < WAYPOINTS
                         || later
@@ -376,6 +432,24 @@ mod tests {
             2,
             "5 m/s is as near 4 as 6: the tie goes to the slower class"
         );
+        // Standstill runs thinned to every 3rd frame, moving frames all kept.
+        let stand = frame(0.05, 0.0, Some(2.0));
+        let go = frame(2.0, 6.0, None);
+        let mut moving = go.clone();
+        moving.world.ego.speed = 4.0;
+        let mut waiting = stand.clone();
+        waiting.world.ego.speed = 0.0;
+        let frames = [
+            vec![moving.clone(); 2],
+            vec![waiting.clone(); 7],
+            vec![moving.clone()],
+            vec![waiting; 2],
+        ]
+        .concat();
+        let kept = standstill_kept(&frames, 3);
+        let want = [1, 1, 1, 0, 0, 1, 0, 0, 1, 1, 1, 0];
+        assert_eq!(kept, want.map(|k| k == 1).to_vec());
+        assert!(standstill_kept(&frames, 1).iter().all(|&k| k));
         // No labels logged: none.
         let mut old = frame(2.0, 6.0, None);
         old.expert = None;
