@@ -76,7 +76,7 @@ fn standstill_kept(frames: &[Frame], every: usize) -> Vec<bool> {
         .iter()
         .map(|f| {
             run = if is_standstill(f) { run + 1 } else { 0 };
-            run == 0 || (run - 1) % every.max(1) == 0
+            run == 0 || (run - 1).is_multiple_of(every.max(1))
         })
         .collect()
 }
