@@ -1,6 +1,6 @@
 //! `tat-sumo train`: train a driving model on collected datasets.
 
-use crate::model::config::{BackboneKind, DecoderKind};
+use crate::model::config::DecoderKind;
 use crate::model::ModelConfig;
 use crate::train::{train, TrainConfig, WaypointLoss};
 use anyhow::Context;
@@ -18,12 +18,28 @@ pub struct TrainArgs {
     /// Model sizes: `compact` (trains on CPUs) or `paper`.
     #[arg(long, default_value = "compact")]
     pub preset: String,
-    /// tat-ct | tat-rt | tet | gru | cilrs
-    #[arg(long, default_value = "tat-ct")]
-    pub decoder: String,
-    /// transfuser | resnet34
-    #[arg(long, default_value = "transfuser")]
-    pub backbone: String,
+    /// A partial model config (TOML, or JSON if the name ends in `.json`) merged over
+    /// the preset, e.g. `[decoder.tat]` / `activation = "gelu"`; keys as in a model's
+    /// config.json. The flags below apply after it.
+    #[arg(long)]
+    pub config: Option<PathBuf>,
+    /// tat-ct | tat-rt | tet | gru | cilrs (default: the preset's, tat-ct).
+    #[arg(long)]
+    pub decoder: Option<String>,
+    /// transfuser | resnet34: the image + LiDAR fusion backbone, or image only
+    /// (default: the preset's, transfuser).
+    #[arg(long)]
+    pub backbone: Option<String>,
+    /// The TAT decoder's activation: leaky_relu (the paper's) | gelu | tanh.
+    #[arg(long)]
+    pub activation: Option<String>,
+    /// Without the time encoding of the TAT decoder's waypoint queries (ablation).
+    #[arg(long)]
+    pub no_query_pe: bool,
+    /// The TAT decoder's memory position embedding: learnable (the paper's) | none |
+    /// sine2d (DETR's fixed 2-D sine).
+    #[arg(long)]
+    pub memory_pe: Option<String>,
     #[arg(long, default_value_t = 20)]
     pub epochs: usize,
     #[arg(long, default_value_t = 16)]
@@ -61,15 +77,52 @@ fn parse<T: serde::de::DeserializeOwned>(
         .map_err(|_| anyhow::anyhow!("--{flag} {value}: expected one of {choices}"))
 }
 
-pub fn run(args: TrainArgs) -> anyhow::Result<ExitCode> {
-    let decoder: DecoderKind = parse("decoder", &args.decoder, "tat-ct, tat-rt, tet, gru, cilrs")?;
-    let backbone: BackboneKind = parse("backbone", &args.backbone, "transfuser, resnet34")?;
-    let model = ModelConfig::preset(&args.preset)
-        .with_context(|| format!("--preset {}", args.preset))?
-        .with_decoder(decoder)
-        .with_backbone(backbone);
+/// The model and training settings the flags name: the preset, then `--config`, then
+/// the flags (each only where given).
+pub(crate) fn resolve(args: &TrainArgs) -> anyhow::Result<(ModelConfig, TrainConfig)> {
+    let mut model =
+        ModelConfig::preset(&args.preset).with_context(|| format!("--preset {}", args.preset))?;
+    if let Some(path) = &args.config {
+        let overrides = read_overrides(path)?;
+        model = crate::model::overrides::merge_overrides(&model, &overrides)
+            .with_context(|| format!("--config {}", path.display()))?;
+    }
+    if let Some(d) = &args.decoder {
+        model = model.with_decoder(parse("decoder", d, "tat-ct, tat-rt, tet, gru, cilrs")?);
+    }
+    if let Some(b) = &args.backbone {
+        model = model.with_backbone(parse("backbone", b, "transfuser, resnet34")?);
+    }
+    let tat_flags = [
+        ("--activation", args.activation.is_some()),
+        ("--no-query-pe", args.no_query_pe),
+        ("--memory-pe", args.memory_pe.is_some()),
+    ];
+    let uses_tat = matches!(
+        model.decoder.kind,
+        DecoderKind::TatCt | DecoderKind::TatRt | DecoderKind::Tet
+    );
+    if let Some((flag, _)) = tat_flags.iter().find(|(_, given)| *given && !uses_tat) {
+        anyhow::bail!(
+            "{flag} applies to the TAT decoders (tat-ct, tat-rt, tet), not to {}",
+            serde_name(model.decoder.kind)
+        );
+    }
+    if let Some(a) = &args.activation {
+        model.decoder.tat.activation = parse("activation", a, "leaky_relu, gelu, tanh")?;
+    }
+    if args.no_query_pe {
+        model.decoder.tat.query_pe = false;
+    }
+    if let Some(m) = &args.memory_pe {
+        model.decoder.tat.memory_pe = parse("memory-pe", m, "learnable, none, sine2d")?;
+    }
     model.validate().context("the model config")?;
     let mut cfg = TrainConfig::for_model(&model);
+    anyhow::ensure!(
+        args.epochs > 0 && args.batch_size > 0,
+        "--epochs and --batch-size must be positive"
+    );
     cfg.epochs = args.epochs;
     cfg.batch_size = args.batch_size;
     cfg.lr = args.lr;
@@ -85,16 +138,40 @@ pub fn run(args: TrainArgs) -> anyhow::Result<ExitCode> {
     if let Some(l) = &args.loss {
         cfg.loss = parse::<WaypointLoss>("loss", l, "l2, l1")?;
     }
-    anyhow::ensure!(
-        args.epochs > 0 && args.batch_size > 0,
-        "--epochs and --batch-size must be positive"
-    );
+    Ok((model, cfg))
+}
+
+/// `--config FILE`: TOML, or JSON when the name ends in `.json`.
+fn read_overrides(path: &std::path::Path) -> anyhow::Result<serde_json::Value> {
+    let text = std::fs::read_to_string(path)
+        .with_context(|| format!("--config {}: cannot read it", path.display()))?;
+    if path
+        .extension()
+        .is_some_and(|e| e.eq_ignore_ascii_case("json"))
+    {
+        serde_json::from_str(&text)
+            .with_context(|| format!("--config {}: not JSON", path.display()))
+    } else {
+        toml::from_str(&text).with_context(|| format!("--config {}: not TOML", path.display()))
+    }
+}
+
+/// The flag's (and config.json's) spelling of a kind: `tat-ct`, `resnet34`, `gelu`.
+fn serde_name(kind: impl serde::Serialize) -> String {
+    serde_json::to_value(kind)
+        .ok()
+        .and_then(|v| v.as_str().map(str::to_string))
+        .unwrap_or_default()
+}
+
+pub fn run(args: TrainArgs) -> anyhow::Result<ExitCode> {
+    let (model, cfg) = resolve(&args)?;
     let flops = crate::model::forward_flops(&model);
     eprintln!(
         "training {} ({} preset, {} backbone): {:.3} GFLOP per sample forward; {} epochs, batch {}, into {}",
-        args.decoder,
+        serde_name(model.decoder.kind),
         args.preset,
-        args.backbone,
+        serde_name(model.backbone.kind),
         flops.total() as f64 / 1e9,
         cfg.epochs,
         cfg.batch_size,
@@ -174,4 +251,168 @@ pub fn model(args: ModelArgs) -> anyhow::Result<ExitCode> {
         if f32 { "f32" } else { "f16" }
     );
     Ok(ExitCode::SUCCESS)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::cli::{Cli, Command};
+    use crate::model::config::{Activation, BackboneKind, MemoryPe};
+    use clap::Parser;
+
+    fn args(flags: &[&str]) -> TrainArgs {
+        let argv = ["tat-sumo", "train", "--data", "d", "--out", "o"];
+        match Cli::try_parse_from(argv.iter().chain(flags))
+            .unwrap()
+            .command
+        {
+            Command::Train(a) => a,
+            other => panic!("{other:?}"),
+        }
+    }
+
+    fn model(flags: &[&str]) -> ModelConfig {
+        resolve(&args(flags)).unwrap().0
+    }
+
+    /// Every row of the paper's Tables 1 and 3 is one `train` command: the flags
+    /// give the compact preset with exactly the row's change.
+    #[test]
+    fn each_paper_row_is_one_command() {
+        let base = ModelConfig::compact();
+        let with = |f: &dyn Fn(&mut ModelConfig)| {
+            let mut c = base.clone();
+            f(&mut c);
+            c
+        };
+        let rows: [(&str, &[&str], ModelConfig); 13] = [
+            ("TAT-CT", &[], base.clone()),
+            (
+                "TAT-RT",
+                &["--decoder", "tat-rt"],
+                base.clone().with_decoder(DecoderKind::TatRt),
+            ),
+            (
+                "TAT-CR",
+                &["--backbone", "resnet34"],
+                base.clone().with_backbone(BackboneKind::Resnet34),
+            ),
+            (
+                "TAT-RR",
+                &["--decoder", "tat-rt", "--backbone", "resnet34"],
+                base.clone()
+                    .with_decoder(DecoderKind::TatRt)
+                    .with_backbone(BackboneKind::Resnet34),
+            ),
+            (
+                "Transfuser",
+                &["--decoder", "gru"],
+                base.clone().with_decoder(DecoderKind::Gru),
+            ),
+            (
+                "AIM",
+                &["--decoder", "gru", "--backbone", "resnet34"],
+                base.clone()
+                    .with_decoder(DecoderKind::Gru)
+                    .with_backbone(BackboneKind::Resnet34),
+            ),
+            (
+                "CILRS",
+                &["--decoder", "cilrs"],
+                base.clone().with_decoder(DecoderKind::Cilrs),
+            ),
+            (
+                "TET",
+                &["--decoder", "tet"],
+                base.clone().with_decoder(DecoderKind::Tet),
+            ),
+            (
+                "GELU",
+                &["--activation", "gelu"],
+                with(&|c| c.decoder.tat.activation = Activation::Gelu),
+            ),
+            (
+                "tanh",
+                &["--activation", "tanh"],
+                with(&|c| c.decoder.tat.activation = Activation::Tanh),
+            ),
+            (
+                "no query PE",
+                &["--no-query-pe"],
+                with(&|c| c.decoder.tat.query_pe = false),
+            ),
+            (
+                "no memory PE",
+                &["--memory-pe", "none"],
+                with(&|c| c.decoder.tat.memory_pe = MemoryPe::None),
+            ),
+            (
+                "2-D sine memory PE",
+                &["--memory-pe", "sine2d"],
+                with(&|c| c.decoder.tat.memory_pe = MemoryPe::Sine2d),
+            ),
+        ];
+        for (row, flags, want) in rows {
+            assert_eq!(model(flags), want, "{row}: {flags:?}");
+        }
+        // The GRU rows train with Transfuser's L1, the others with TAT.md's L2.
+        assert_eq!(
+            resolve(&args(&["--decoder", "gru"])).unwrap().1.loss,
+            WaypointLoss::L1
+        );
+        assert_eq!(resolve(&args(&[])).unwrap().1.loss, WaypointLoss::L2);
+    }
+
+    #[test]
+    fn config_files_merge_over_the_preset_and_flags_win() {
+        let dir = tempfile::tempdir().unwrap();
+        let toml = dir.path().join("small.toml");
+        std::fs::write(
+            &toml,
+            "[decoder]\nkind = \"tat-rt\"\n[decoder.tat]\nactivation = \"gelu\"\nn_layer = 2\n",
+        )
+        .unwrap();
+        let t = toml.to_str().unwrap();
+        let got = model(&["--config", t]);
+        let mut want = ModelConfig::compact().with_decoder(DecoderKind::TatRt);
+        want.decoder.tat.activation = Activation::Gelu;
+        want.decoder.tat.n_layer = 2;
+        assert_eq!(got, want);
+        // Flags apply after the file.
+        let got = model(&["--config", t, "--decoder", "tet", "--activation", "tanh"]);
+        assert_eq!(got.decoder.kind, DecoderKind::Tet);
+        assert_eq!(got.decoder.tat.activation, Activation::Tanh);
+        assert_eq!(got.decoder.tat.n_layer, 2);
+        // JSON works the same.
+        let json = dir.path().join("c.json");
+        std::fs::write(&json, r#"{"decoder": {"tat": {"query_pe": false}}}"#).unwrap();
+        assert!(
+            !model(&["--config", json.to_str().unwrap()])
+                .decoder
+                .tat
+                .query_pe
+        );
+
+        let err = |flags: &[&str]| format!("{:#}", resolve(&args(flags)).unwrap_err());
+        std::fs::write(&toml, "[decoder.tat]\nactivaton = \"gelu\"\n").unwrap();
+        let e = err(&["--config", t]);
+        assert!(
+            e.contains(t) && e.contains("decoder.tat.activaton: no such key"),
+            "{e}"
+        );
+        std::fs::write(&toml, "[decoder.tat]\nd_model = 100\n").unwrap();
+        let e = err(&["--config", t]);
+        assert!(
+            e.contains("decoder.tat.d_model"),
+            "validated after merging: {e}"
+        );
+        std::fs::write(&toml, "[decoder.tat\n").unwrap();
+        assert!(err(&["--config", t]).contains("not TOML"));
+        let e = err(&["--config", "/nonexistent/c.toml"]);
+        assert!(e.contains("/nonexistent/c.toml"), "{e}");
+        let e = err(&["--decoder", "gru", "--memory-pe", "none"]);
+        assert!(e.contains("--memory-pe applies to the TAT decoders"), "{e}");
+        let e = err(&["--activation", "relu"]);
+        assert!(e.contains("expected one of leaky_relu, gelu, tanh"), "{e}");
+    }
 }

@@ -24,6 +24,7 @@
 //! - [`driving`]: [`DrivingModel`], backbone + decoder behind one `forward`.
 //! - [`weights`]: save/load a model directory (safetensors + config JSON).
 //! - [`flops`]: the forward cost counted from a config.
+//! - [`overrides`]: a partial config merged over a preset (`train --config`).
 //!
 //! ```
 //! use candle_core::{Device, Tensor};
@@ -58,6 +59,7 @@ pub mod fusion;
 pub mod gru;
 pub mod kernels;
 mod layers;
+pub mod overrides;
 pub mod resnet;
 pub mod weights;
 
