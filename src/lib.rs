@@ -20,7 +20,7 @@
 //! | 7 | [`agent`], [`train`] |
 //! | 8 | [`sim`] |
 //! | 9 | [`eval`] |
-//! | 10 | [`bench`](mod@bench) |
+//! | 10 | [`bench`](mod@bench), [`experiment`] |
 //! | 11 | [`cli`] |
 //!
 //! - [`units`]: unit newtypes; [`provision`]: where the project's files and SUMO live;
@@ -60,6 +60,9 @@
 //! - [`eval`]: the batch runner (jobs, resume, shards, merge), provenance (what a
 //!   results folder was made from) and scenario regression.
 //! - [`bench`](mod@bench): measured speed beside the alternatives (`tat-sumo bench`).
+//! - [`experiment`]: many models on one training budget, evaluated on the same routes
+//!   and seeds; tables with bootstrap intervals beside a paper's numbers, claims as
+//!   paired differences (`tat-sumo experiment`).
 //! - [`cli`]: clap commands turning arguments into validated configs.
 //!
 //! Terminology (SUMO's): an *edge* is a directed road, a *lane* one of its lanes
@@ -74,6 +77,7 @@ pub mod control;
 pub mod dataset;
 pub mod draw;
 pub mod eval;
+pub mod experiment;
 pub mod file_error;
 pub mod geom;
 pub mod model;

@@ -6,4 +6,4 @@ pub mod samples;
 pub mod trainer;
 
 pub use samples::{Sample, SampleConfig, SampleSet, Split};
-pub use trainer::{train, EpochRow, TrainConfig, TrainError, WaypointLoss};
+pub use trainer::{finished_epochs, train, EpochRow, TrainConfig, TrainError, WaypointLoss};

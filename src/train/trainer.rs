@@ -443,6 +443,20 @@ pub fn train(
     Ok(ckpt.rows)
 }
 
+/// How far a run in `out` got: its `checkpoint.json`'s finished epochs (what
+/// `--resume` continues after) and their rows; none before the first epoch ends.
+pub fn finished_epochs(out: &Path) -> Result<(usize, Vec<EpochRow>), TrainError> {
+    let path = out.join("checkpoint.json");
+    let text = match std::fs::read_to_string(&path) {
+        Ok(t) => t,
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok((0, Vec::new())),
+        Err(e) => return Err(io(&path)(e)),
+    };
+    let ckpt: Checkpoint = serde_json::from_str(&text)
+        .map_err(|e| TrainError::Bad(format!("{}: {e}", path.display())))?;
+    Ok((ckpt.epochs_done, ckpt.rows))
+}
+
 /// Validation loss, ADE and FDE (NaN with no validation samples).
 fn validate(
     model: &DrivingModel,
