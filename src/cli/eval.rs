@@ -2,7 +2,7 @@
 //! sharded, and joining the shards.
 
 use super::drive::{batch_config, read_routes, report_route, AgentArgs, DriveArgs};
-use crate::eval::batch::{merge_runs, run_batch, Shard};
+use crate::eval::batch::{merge_runs, run_batch, BatchConfig, Shard};
 use clap::Args;
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -41,10 +41,11 @@ pub struct EvalArgs {
     pub drive: DriveArgs,
 }
 
-pub fn eval(args: EvalArgs) -> anyhow::Result<ExitCode> {
+/// The batch `eval` drives for these arguments: the route file read and planned
+/// against its net, the traffic, the events; nothing driven yet.
+pub(crate) fn prepare(args: &EvalArgs) -> anyhow::Result<BatchConfig> {
     let (net_path, net, _) = super::routes::load(&args.routes, args.net.as_deref(), false)?;
     let routes = read_routes(&args.routes, &net, args.drive.carla_coords)?;
-    let make = crate::agent::factory(args.agent.spec())?;
     let mut cfg = batch_config(&args.drive, routes, net_path, &net, args.out.clone(), false);
     cfg.jobs = args.jobs.max(1);
     cfg.resume = args.resume;
@@ -58,6 +59,12 @@ pub fn eval(args: EvalArgs) -> anyhow::Result<ExitCode> {
         .transpose()
         .map_err(anyhow::Error::msg)?;
     cfg.events.pinned = crate::scenario::events::read_scenarios(&args.routes)?;
+    Ok(cfg)
+}
+
+pub fn eval(args: EvalArgs) -> anyhow::Result<ExitCode> {
+    let cfg = prepare(&args)?;
+    let make = crate::agent::factory(args.agent.spec())?;
     let out = args.out.clone();
     let results = run_batch(&cfg, &make, &|rec, ep, plan, net| {
         report_route(&out, rec, ep, plan, net)

@@ -6,6 +6,7 @@ pub mod collect;
 pub mod dataset;
 pub mod drive;
 pub mod eval;
+pub mod experiment;
 pub mod net;
 pub mod regress;
 pub mod routes;
@@ -39,6 +40,9 @@ pub enum Command {
     Dataset(dataset::DatasetArgs),
     /// Train a driving model (TAT, GRU, CILRS) on collected datasets.
     Train(train::TrainArgs),
+    /// Train and evaluate the models an experiment file names on one budget, and
+    /// write its tables (intervals, paired claims); resumable.
+    Experiment(experiment::ExperimentArgs),
     /// Trained model directories: `model export` (f16 weights, for shipping).
     Model(train::ModelArgs),
     /// Questions about a road network (`net info`).
@@ -75,6 +79,7 @@ pub fn run(cli: Cli) -> anyhow::Result<ExitCode> {
         Command::Collect(args) => collect::collect(args),
         Command::Dataset(args) => dataset::dataset(args),
         Command::Train(args) => train::run(args),
+        Command::Experiment(args) => experiment::run(args),
         Command::Model(args) => train::model(args),
         Command::Net(args) => net::run(args),
         Command::Routes(args) => routes::run(args),

@@ -1,0 +1,294 @@
+//! `tat-sumo experiment FILE`: train every model of an experiment file on its one
+//! budget, evaluate each on the same routes and seeds, and write the tables. Every
+//! part is a `tat-sumo train` or `tat-sumo eval` command line, parsed and run by those
+//! commands' own code; what is done is skipped, what is half done resumed
+//! (`--resume`), and folders made from other settings are refused.
+
+use super::eval::EvalArgs;
+use super::train::TrainArgs;
+use super::{Cli, Command};
+use crate::experiment::spec::{shell_line, ModelSpec};
+use crate::experiment::{
+    agent_for, eval_state, run_state, EvalState, Experiment, Report, RunState,
+};
+use crate::model::ModelConfig;
+use crate::train::TrainConfig;
+use anyhow::Context;
+use clap::{Args, Parser, ValueEnum};
+use std::collections::BTreeMap;
+use std::ffi::OsString;
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+#[derive(Debug, Args)]
+pub struct ExperimentArgs {
+    /// The experiment file (TOML; `experiments/paper.toml` is the paper's Tables 1–3).
+    pub file: PathBuf,
+    /// Only this stage (default: train, then eval, then tables).
+    #[arg(long, value_enum)]
+    pub stage: Option<Stage>,
+    /// Only these models' training and evaluations (the tables always show every
+    /// model, from what is done); repeat for more.
+    #[arg(long = "model")]
+    pub models: Vec<String>,
+    /// Print each command and whether it is done, half done or to do; run nothing.
+    #[arg(long)]
+    pub dry_run: bool,
+    /// SUMO instances per evaluation, instead of the file's `jobs` (results do not
+    /// depend on it).
+    #[arg(long, value_parser = super::at_least_one)]
+    pub jobs: Option<usize>,
+}
+
+/// A stage of an experiment.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum Stage {
+    /// Train (or resume) every model not done.
+    Train,
+    /// Evaluate every trained model not evaluated.
+    Eval,
+    /// Write the tables from what is done.
+    Tables,
+}
+
+/// One model's training, resolved from its command line.
+struct Plan<'a> {
+    spec: &'a ModelSpec,
+    model: ModelConfig,
+    train: TrainConfig,
+}
+
+impl Plan<'_> {
+    fn name(&self) -> &str {
+        self.spec.name.get_ref()
+    }
+}
+
+/// What a run of the command did.
+#[derive(Debug, Default)]
+struct Tally {
+    trained: usize,
+    resumed: usize,
+    train_done: usize,
+    evaluated: usize,
+    eval_resumed: usize,
+    eval_done: usize,
+    waiting: usize,
+}
+
+fn parse(argv: &[OsString]) -> Result<Command, clap::Error> {
+    Cli::try_parse_from(std::iter::once(OsString::from("tat-sumo")).chain(argv.iter().cloned()))
+        .map(|c| c.command)
+}
+
+fn parse_train(exp: &Experiment, m: &ModelSpec) -> anyhow::Result<TrainArgs> {
+    let argv = exp.train_args(m, false);
+    let context = || {
+        format!(
+            "{}: model {:?}: `{}`",
+            exp.path.display(),
+            m.name.get_ref(),
+            shell_line("tat-sumo", &argv)
+        )
+    };
+    match parse(&argv) {
+        Ok(Command::Train(a)) => Ok(a),
+        Ok(_) => unreachable!("the line starts with `train`"),
+        Err(e) => Err(anyhow::anyhow!("{}", e.render()).context(context())),
+    }
+}
+
+fn parse_eval(argv: &[OsString], exp: &Experiment, what: &str) -> anyhow::Result<EvalArgs> {
+    match parse(argv) {
+        Ok(Command::Eval(a)) => Ok(a),
+        Ok(_) => unreachable!("the line starts with `eval`"),
+        Err(e) => Err(anyhow::anyhow!("{}", e.render()).context(format!(
+            "{}: {what}: `{}`",
+            exp.path.display(),
+            shell_line("tat-sumo", argv)
+        ))),
+    }
+}
+
+pub fn run(args: ExperimentArgs) -> anyhow::Result<ExitCode> {
+    let exp = Experiment::read(&args.file)?;
+    for m in &args.models {
+        anyhow::ensure!(
+            exp.model(m).is_some(),
+            "--model {m}: {} has no such model (it has {})",
+            args.file.display(),
+            exp.spec
+                .models
+                .iter()
+                .map(|m| m.name.get_ref().as_str())
+                .collect::<Vec<_>>()
+                .join(", ")
+        );
+    }
+    // Every model's command line is parsed and its config resolved before anything
+    // runs: a bad flag in the last model is found now, not after hours of training.
+    let mut plans = Vec::new();
+    for m in &exp.spec.models {
+        let targs = parse_train(&exp, m)?;
+        let (model, train) = super::train::resolve(&targs).with_context(|| {
+            format!(
+                "{}: model {:?}: `{}`",
+                exp.path.display(),
+                m.name.get_ref(),
+                shell_line("tat-sumo", &exp.train_args(m, false))
+            )
+        })?;
+        plans.push(Plan {
+            spec: m,
+            model,
+            train,
+        });
+    }
+    let agents: BTreeMap<String, String> = plans
+        .iter()
+        .map(|p| {
+            (
+                p.name().to_string(),
+                agent_for(p.model.decoder.kind).name().to_string(),
+            )
+        })
+        .collect();
+    let selected = |name: &str| args.models.is_empty() || args.models.iter().any(|m| m == name);
+    let stage = |s: Stage| args.stage.is_none() || args.stage == Some(s);
+    let mut tally = Tally::default();
+
+    if stage(Stage::Train) {
+        for p in plans.iter().filter(|p| selected(p.name())) {
+            let name = p.name();
+            let state = run_state(&exp.run_dir(name), &exp.model_dir(name), &p.model, &p.train)?;
+            let line = shell_line("tat-sumo", &exp.train_args(p.spec, true));
+            match state {
+                RunState::Done { epochs } => {
+                    println!("train {name}: done ({epochs} epochs)");
+                    tally.train_done += 1;
+                    continue;
+                }
+                RunState::Partial {
+                    epochs_done,
+                    epochs,
+                } => {
+                    println!(
+                        "train {name}: resuming after epoch {epochs_done} of {epochs}: {line} --resume"
+                    );
+                    tally.resumed += 1;
+                }
+                RunState::Missing => {
+                    println!("train {name}: {line}");
+                    tally.trained += 1;
+                }
+            }
+            if !args.dry_run {
+                // --resume also for a folder with no finished epoch: it starts afresh.
+                let mut targs = parse_train(&exp, p.spec)?;
+                targs.resume = true;
+                super::train::run(targs).with_context(|| format!("training {name}"))?;
+            }
+        }
+    }
+
+    if stage(Stage::Eval) {
+        for e in &exp.spec.evaluations {
+            let ename = e.name.get_ref();
+            for m in exp.evaluated_models(e) {
+                let name = m.name.get_ref();
+                if !selected(name) {
+                    continue;
+                }
+                let p = plans
+                    .iter()
+                    .find(|p| p.name() == name)
+                    .expect("a plan per model");
+                let state =
+                    run_state(&exp.run_dir(name), &exp.model_dir(name), &p.model, &p.train)?;
+                if !matches!(state, RunState::Done { .. }) {
+                    println!("eval {ename} {name}: waiting for its training ({state:?})");
+                    tally.waiting += e.seeds.len();
+                    continue;
+                }
+                let agent = &agents[name];
+                for &seed in &e.seeds {
+                    let argv = exp.eval_args(e, name, agent, seed, false);
+                    let what = format!("evaluation {ename:?}, model {name:?}, seed {seed}");
+                    let mut eargs = parse_eval(&argv, &exp, &what)?;
+                    if let Some(j) = args.jobs {
+                        eargs.jobs = j;
+                    }
+                    let cfg = super::eval::prepare(&eargs).with_context(|| what.clone())?;
+                    let provenance = cfg.provenance(agent)?;
+                    let line = shell_line("tat-sumo", &exp.eval_args(e, name, agent, seed, true));
+                    match eval_state(&eargs.out, &provenance, cfg.routes.routes.len())? {
+                        EvalState::Done { records } => {
+                            println!("eval {ename} {name} seed {seed}: done ({records} routes)");
+                            tally.eval_done += 1;
+                            continue;
+                        }
+                        EvalState::Partial { records, total } => {
+                            println!(
+                                "eval {ename} {name} seed {seed}: resuming after {records} of {total} routes: {line} --resume"
+                            );
+                            eargs.resume = true;
+                            tally.eval_resumed += 1;
+                        }
+                        EvalState::Missing => {
+                            println!("eval {ename} {name} seed {seed}: {line}");
+                            tally.evaluated += 1;
+                        }
+                    }
+                    if !args.dry_run {
+                        super::eval::eval(eargs).with_context(|| what.clone())?;
+                    }
+                }
+            }
+        }
+    }
+
+    let mut tables = None;
+    if stage(Stage::Tables) && !args.dry_run {
+        let report = Report::compute(&exp)?;
+        let out = exp.out_dir();
+        std::fs::create_dir_all(&out).with_context(|| format!("creating {}", out.display()))?;
+        let md = report.to_markdown(&exp, &agents);
+        write_atomic(&out.join("tables.json"), &report.to_json())?;
+        write_atomic(&out.join("tables.md"), &md)?;
+        if let Some(copy) = &exp.spec.report.markdown {
+            let copy = exp.resolve(copy);
+            if let Some(dir) = copy.parent().filter(|d| !d.as_os_str().is_empty()) {
+                std::fs::create_dir_all(dir)
+                    .with_context(|| format!("creating {}", dir.display()))?;
+            }
+            write_atomic(&copy, &md)?;
+        }
+        tables = Some(out.join("tables.md"));
+    }
+
+    let verb = if args.dry_run { "to do" } else { "done now" };
+    println!(
+        "experiment {}: training {verb}: {} new, {} resumed, {} already done; evaluations {verb}: {} new, {} resumed, {} already done, {} waiting for training{}",
+        args.file.display(),
+        tally.trained,
+        tally.resumed,
+        tally.train_done,
+        tally.evaluated,
+        tally.eval_resumed,
+        tally.eval_done,
+        tally.waiting,
+        tables
+            .map(|t| format!("; tables: {}", t.display()))
+            .unwrap_or_default()
+    );
+    Ok(ExitCode::SUCCESS)
+}
+
+fn write_atomic(path: &Path, text: &str) -> anyhow::Result<()> {
+    let mut name = path.file_name().unwrap_or_default().to_os_string();
+    name.push(".tmp");
+    let tmp = path.with_file_name(name);
+    std::fs::write(&tmp, text)
+        .and_then(|_| std::fs::rename(&tmp, path))
+        .with_context(|| format!("writing {}", path.display()))
+}
