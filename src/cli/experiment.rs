@@ -82,7 +82,7 @@ fn parse(argv: &[OsString]) -> Result<Command, clap::Error> {
 }
 
 fn parse_train(exp: &Experiment, m: &ModelSpec) -> anyhow::Result<TrainArgs> {
-    let argv = exp.train_args(m, false);
+    let argv = exp.train_args(m);
     let context = || {
         format!(
             "{}: model {:?}: `{}`",
@@ -112,6 +112,17 @@ fn parse_eval(argv: &[OsString], exp: &Experiment, what: &str) -> anyhow::Result
 
 pub fn run(args: ExperimentArgs) -> anyhow::Result<ExitCode> {
     let exp = Experiment::read(&args.file)?;
+    // Every command runs from the file's root, so the command lines it prints (and
+    // the paths in models' flags) are the ones that run. The project root (towns,
+    // shipped models) is pinned first: it may have been found from the old folder.
+    let project = crate::provision::project_root();
+    // Edition 2021: set_var is safe; no other thread reads the environment yet.
+    std::env::set_var(
+        "TAT_SUMO_ROOT",
+        std::path::absolute(&project).unwrap_or(project),
+    );
+    std::env::set_current_dir(&exp.root)
+        .with_context(|| format!("{}: its root {}", args.file.display(), exp.root.display()))?;
     for m in &args.models {
         anyhow::ensure!(
             exp.model(m).is_some(),
@@ -135,7 +146,7 @@ pub fn run(args: ExperimentArgs) -> anyhow::Result<ExitCode> {
                 "{}: model {:?}: `{}`",
                 exp.path.display(),
                 m.name.get_ref(),
-                shell_line("tat-sumo", &exp.train_args(m, false))
+                shell_line("tat-sumo", &exp.train_args(m))
             )
         })?;
         plans.push(Plan {
@@ -161,7 +172,7 @@ pub fn run(args: ExperimentArgs) -> anyhow::Result<ExitCode> {
         for p in plans.iter().filter(|p| selected(p.name())) {
             let name = p.name();
             let state = run_state(&exp.run_dir(name), &exp.model_dir(name), &p.model, &p.train)?;
-            let line = shell_line("tat-sumo", &exp.train_args(p.spec, true));
+            let line = shell_line("tat-sumo", &exp.train_args(p.spec));
             match state {
                 RunState::Done { epochs } => {
                     println!("train {name}: done ({epochs} epochs)");
@@ -206,13 +217,13 @@ pub fn run(args: ExperimentArgs) -> anyhow::Result<ExitCode> {
                 let state =
                     run_state(&exp.run_dir(name), &exp.model_dir(name), &p.model, &p.train)?;
                 if !matches!(state, RunState::Done { .. }) {
-                    println!("eval {ename} {name}: waiting for its training ({state:?})");
+                    println!("eval {ename} {name}: waiting for its training ({state})");
                     tally.waiting += e.seeds.len();
                     continue;
                 }
                 let agent = &agents[name];
                 for &seed in &e.seeds {
-                    let argv = exp.eval_args(e, name, agent, seed, false);
+                    let argv = exp.eval_args(e, name, agent, seed);
                     let what = format!("evaluation {ename:?}, model {name:?}, seed {seed}");
                     let mut eargs = parse_eval(&argv, &exp, &what)?;
                     if let Some(j) = args.jobs {
@@ -220,7 +231,7 @@ pub fn run(args: ExperimentArgs) -> anyhow::Result<ExitCode> {
                     }
                     let cfg = super::eval::prepare(&eargs).with_context(|| what.clone())?;
                     let provenance = cfg.provenance(agent)?;
-                    let line = shell_line("tat-sumo", &exp.eval_args(e, name, agent, seed, true));
+                    let line = shell_line("tat-sumo", &exp.eval_args(e, name, agent, seed));
                     match eval_state(&eargs.out, &provenance, cfg.routes.routes.len())? {
                         EvalState::Done { records } => {
                             println!("eval {ename} {name} seed {seed}: done ({records} routes)");
@@ -291,4 +302,147 @@ fn write_atomic(path: &Path, text: &str) -> anyhow::Result<()> {
     std::fs::write(&tmp, text)
         .and_then(|_| std::fs::rename(&tmp, path))
         .with_context(|| format!("writing {}", path.display()))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::config::{Activation, BackboneKind, DecoderKind, MemoryPe};
+
+    /// The paper's experiment file: every row's command gives the row's model on one
+    /// budget (the shipped models').
+    #[test]
+    fn the_paper_file_trains_each_row_on_one_budget() {
+        let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("experiments/paper.toml");
+        let exp = Experiment::read(&path).unwrap();
+        let base = ModelConfig::compact();
+        let tat = |f: &dyn Fn(&mut ModelConfig)| {
+            let mut c = base.clone();
+            f(&mut c);
+            c
+        };
+        let want: BTreeMap<&str, (ModelConfig, &str)> = [
+            ("tat-ct", (base.clone(), "tat-ct")),
+            (
+                "tat-rt",
+                (base.clone().with_decoder(DecoderKind::TatRt), "tat-rt"),
+            ),
+            (
+                "tat-cr",
+                (base.clone().with_backbone(BackboneKind::Resnet34), "tat-ct"),
+            ),
+            (
+                "tat-rr",
+                (
+                    base.clone()
+                        .with_decoder(DecoderKind::TatRt)
+                        .with_backbone(BackboneKind::Resnet34),
+                    "tat-rt",
+                ),
+            ),
+            (
+                "transfuser",
+                (base.clone().with_decoder(DecoderKind::Gru), "gru"),
+            ),
+            (
+                "aim",
+                (
+                    base.clone()
+                        .with_decoder(DecoderKind::Gru)
+                        .with_backbone(BackboneKind::Resnet34),
+                    "gru",
+                ),
+            ),
+            (
+                "cilrs",
+                (base.clone().with_decoder(DecoderKind::Cilrs), "cilrs"),
+            ),
+            ("tet", (base.clone().with_decoder(DecoderKind::Tet), "tet")),
+            (
+                "gelu",
+                (
+                    tat(&|c| c.decoder.tat.activation = Activation::Gelu),
+                    "tat-ct",
+                ),
+            ),
+            (
+                "tanh",
+                (
+                    tat(&|c| c.decoder.tat.activation = Activation::Tanh),
+                    "tat-ct",
+                ),
+            ),
+            (
+                "no-query-pe",
+                (tat(&|c| c.decoder.tat.query_pe = false), "tat-ct"),
+            ),
+            (
+                "no-memory-pe",
+                (tat(&|c| c.decoder.tat.memory_pe = MemoryPe::None), "tat-ct"),
+            ),
+            (
+                "sine-memory-pe",
+                (
+                    tat(&|c| c.decoder.tat.memory_pe = MemoryPe::Sine2d),
+                    "tat-ct",
+                ),
+            ),
+        ]
+        .into_iter()
+        .collect();
+        assert_eq!(exp.spec.models.len(), want.len());
+        let mut budgets = Vec::new();
+        for m in &exp.spec.models {
+            let name = m.name.get_ref().as_str();
+            let args = parse_train(&exp, m).unwrap();
+            assert_eq!(args.data, [PathBuf::from("data/train7")]);
+            assert_eq!(args.out, PathBuf::from(format!("out/paper/runs/{name}")));
+            let (model, mut train) = super::super::train::resolve(&args).unwrap();
+            let (config, agent) = &want[name];
+            assert_eq!(&model, config, "{name}");
+            assert_eq!(agent_for(model.decoder.kind).name(), *agent, "{name}");
+            // The budget is the same for all; the loss follows the decoder.
+            assert_eq!(
+                (
+                    train.epochs,
+                    train.batch_size,
+                    train.lr,
+                    train.seed,
+                    train.max_train_samples,
+                    train.max_val_samples,
+                    train.samples.validation_share
+                ),
+                (8, 16, 2e-4, 0, Some(14000), Some(1500), 0.1),
+                "{name}"
+            );
+            train.loss = crate::train::WaypointLoss::L2;
+            budgets.push(train);
+        }
+        assert!(budgets.windows(2).all(|w| w[0] == w[1]));
+    }
+
+    #[test]
+    fn a_bad_flag_names_the_file_and_the_model() {
+        let text = std::fs::read_to_string(
+            Path::new(env!("CARGO_MANIFEST_DIR")).join("experiments/paper.toml"),
+        )
+        .unwrap()
+        .replace("\"--activation\", \"tanh\"", "\"--activaton\", \"tanh\"");
+        let exp = Experiment::parse(&text, Path::new("experiments/paper.toml")).unwrap();
+        let m = exp.model("tanh").unwrap();
+        let e = format!("{:#}", parse_train(&exp, m).unwrap_err());
+        assert!(
+            e.contains("experiments/paper.toml: model \"tanh\": `tat-sumo train --decoder tat-ct --activaton tanh"),
+            "{e}"
+        );
+        assert!(e.contains("unexpected argument '--activaton'"), "{e}");
+        // A budget flag repeated in a model's flags is refused, not silently doubled.
+        let text = text.replace("\"--activaton\", \"tanh\"", "\"--epochs\", \"3\"");
+        let exp = Experiment::parse(&text, Path::new("experiments/paper.toml")).unwrap();
+        let e = format!(
+            "{:#}",
+            parse_train(&exp, exp.model("tanh").unwrap()).unwrap_err()
+        );
+        assert!(e.contains("cannot be used multiple times"), "{e}");
+    }
 }

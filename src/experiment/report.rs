@@ -562,13 +562,13 @@ impl Report {
             s,
             "All at once: `tat-sumo experiment {}` (it trains what is missing, resumes what \
              is half done, skips what is done, then evaluates and writes these tables). \
-             Each step alone, from `{}`:\n",
+             Each step alone, run from the experiment's root (`{}` from the file's folder):\n",
             exp.path.display(),
-            exp.root.display()
+            exp.spec.root.display()
         );
         s.push_str("```sh\n");
         for m in &exp.spec.models {
-            s.push_str(&shell_line("tat-sumo", &exp.train_args(m, true)));
+            s.push_str(&shell_line("tat-sumo", &exp.train_args(m)));
             s.push('\n');
         }
         for e in &exp.spec.evaluations {
@@ -579,7 +579,7 @@ impl Report {
                 for &seed in &e.seeds {
                     s.push_str(&shell_line(
                         "tat-sumo",
-                        &exp.eval_args(e, name, agent, seed, true),
+                        &exp.eval_args(e, name, agent, seed),
                     ));
                     s.push('\n');
                 }

@@ -5,7 +5,9 @@
 //! does not exist is an error naming the file, line and column.
 //!
 //! Paths are relative to `root`, which is itself relative to the file's folder (so
-//! `experiments/paper.toml` says `root = ".."` and names `data/train7`).
+//! `experiments/paper.toml` says `root = ".."` and names `data/train7`); so are the
+//! paths in a model's `train` flags and an evaluation's `flags`. Every command of an
+//! experiment runs from `root`, and the paths [`Experiment`] gives are relative to it.
 
 use crate::file_error::{self, line_col, FileError, ParseError, Problem};
 use crate::score::InfractionKind;
@@ -93,9 +95,9 @@ pub enum CheckpointChoice {
     Last,
 }
 
-/// The bootstrap behind every interval.
+/// The bootstrap behind every interval (each key optional).
 #[derive(Clone, Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(deny_unknown_fields, default)]
 pub struct Bootstrap {
     pub resamples: usize,
     pub seed: u64,
@@ -629,9 +631,9 @@ impl Experiment {
         Ok(())
     }
 
-    /// A path of the file, resolved against `root`.
+    /// A path of the file, as seen from `root` (where the commands run).
     pub fn resolve(&self, p: &Path) -> PathBuf {
-        normalize(&self.root.join(p))
+        normalize(p)
     }
 
     pub fn out_dir(&self) -> PathBuf {
@@ -684,10 +686,10 @@ impl Experiment {
             .join(format!("seed-{seed}"))
     }
 
-    /// The `tat-sumo train` arguments of a model: its own flags, then the budget's.
-    /// `shown` maps each path (for a command people read, relative to `root`).
-    pub fn train_args(&self, m: &ModelSpec, shown: bool) -> Vec<OsString> {
-        let p = |path: PathBuf| self.show(path, shown);
+    /// The `tat-sumo train` arguments of a model, run from `root`: its own flags,
+    /// then the budget's.
+    pub fn train_args(&self, m: &ModelSpec) -> Vec<OsString> {
+        let p = PathBuf::into_os_string;
         let b = &self.spec.budget;
         let mut a: Vec<OsString> = vec!["train".into()];
         a.extend(m.train.iter().map(OsString::from));
@@ -714,17 +716,16 @@ impl Experiment {
         a
     }
 
-    /// The `tat-sumo eval` arguments of one model and seed of an evaluation; `agent`
-    /// is the `--agent` its decoder drives as.
+    /// The `tat-sumo eval` arguments of one model and seed of an evaluation, run from
+    /// `root`; `agent` is the `--agent` its decoder drives as.
     pub fn eval_args(
         &self,
         e: &EvaluationSpec,
         model: &str,
         agent: &str,
         seed: u64,
-        shown: bool,
     ) -> Vec<OsString> {
-        let p = |path: PathBuf| self.show(path, shown);
+        let p = PathBuf::into_os_string;
         let mut a: Vec<OsString> = vec!["eval".into(), "--routes".into()];
         a.push(p(self.resolve(&e.routes)));
         for (k, v) in [
@@ -741,17 +742,6 @@ impl Experiment {
         a.push(p(self.eval_dir(e.name.get_ref(), model, seed)));
         a.extend(e.flags.iter().map(OsString::from));
         a
-    }
-
-    fn show(&self, path: PathBuf, shown: bool) -> OsString {
-        if !shown {
-            return path.into_os_string();
-        }
-        match path.strip_prefix(&self.root) {
-            Ok(rel) if rel.as_os_str().is_empty() => ".".into(),
-            Ok(rel) => rel.as_os_str().to_os_string(),
-            Err(_) => path.into_os_string(),
-        }
     }
 }
 
@@ -900,19 +890,20 @@ evaluation = "short"
         );
         let m = exp.model("a").unwrap();
         assert_eq!(
-            shell_line("tat-sumo", &exp.train_args(m, true)),
+            shell_line("tat-sumo", &exp.train_args(m)),
             "tat-sumo train --decoder tat-ct --data data/a --out out/x/runs/a --preset compact \
              --epochs 2 --batch-size 4 --lr 0.0001 --seed 0 --validation-share 0.1"
         );
         let e = exp.evaluation("short").unwrap();
         assert_eq!(
-            shell_line("tat-sumo", &exp.eval_args(e, "a", "tat-ct", 1, true)),
+            shell_line("tat-sumo", &exp.eval_args(e, "a", "tat-ct", 1)),
             "tat-sumo eval --routes routes/r.xml --seed 1 --jobs 1 --agent tat-ct --model \
              out/x/runs/a/best --out out/x/evals/short/a/seed-1"
         );
-        // Elsewhere, paths stay relative to the file's folder.
+        // Elsewhere: the root is found from the file's folder, paths stay relative to it.
         let exp = Experiment::parse(SMALL, Path::new("/srv/x/exp/e.toml")).unwrap();
-        assert_eq!(exp.out_dir(), PathBuf::from("/srv/x/out/x"));
+        assert_eq!(exp.root, PathBuf::from("/srv/x"));
+        assert_eq!(exp.out_dir(), PathBuf::from("out/x"));
         assert_eq!(
             normalize(Path::new("a/./b/../../../c")),
             PathBuf::from("../c")

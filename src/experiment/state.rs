@@ -23,6 +23,19 @@ pub enum RunState {
     Done { epochs: usize },
 }
 
+impl std::fmt::Display for RunState {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            RunState::Missing => f.write_str("not started"),
+            RunState::Partial {
+                epochs_done,
+                epochs,
+            } => write!(f, "{epochs_done} of {epochs} epochs"),
+            RunState::Done { epochs } => write!(f, "done, {epochs} epochs"),
+        }
+    }
+}
+
 /// What the run in `dir` has done, given the settings it must have been made with.
 /// `model_dir` is the folder evaluations load (`dir/best` or `dir`).
 pub fn run_state(
@@ -234,5 +247,57 @@ mod tests {
             run_state(&dir, &best, &model, &train).unwrap(),
             RunState::Done { epochs: 2 }
         );
+    }
+
+    #[test]
+    fn an_evaluation_is_missing_partial_or_done_and_never_mixed() {
+        use crate::eval::provenance::FORMAT;
+        use crate::score::{RouteMeta, RouteRecord, RouteStatus, Scores};
+        let tmp = tempfile::tempdir().unwrap();
+        let dir = tmp.path();
+        let prov = Provenance {
+            format: FORMAT.into(),
+            tat_sumo_version: "0".into(),
+            routes_file: "r.xml".into(),
+            routes_sha256: "ab".repeat(32),
+            net: "n".into(),
+            net_sha256: "cd".repeat(32),
+            agent: "tat-ct".into(),
+            model_sha256: Some("ef".repeat(32)),
+            seed: 1,
+            traffic: None,
+            events_per_km: 0.0,
+        };
+        assert_eq!(eval_state(dir, &prov, 2).unwrap(), EvalState::Missing);
+        let mut results = Results::new(2);
+        let record = |index| RouteRecord {
+            index,
+            route_id: format!("RouteScenario_{index}"),
+            status: RouteStatus::Completed,
+            infractions: Default::default(),
+            scores: Scores::default(),
+            meta: RouteMeta::default(),
+        };
+        results.upsert(record(0));
+        results.write(&dir.join("results.json")).unwrap();
+        prov.write(dir).unwrap();
+        assert_eq!(
+            eval_state(dir, &prov, 2).unwrap(),
+            EvalState::Partial {
+                records: 1,
+                total: 2
+            }
+        );
+        results.upsert(record(1));
+        results.write(&dir.join("results.json")).unwrap();
+        assert_eq!(
+            eval_state(dir, &prov, 2).unwrap(),
+            EvalState::Done { records: 2 }
+        );
+        // The model retrained since: its digest differs, the folder is refused.
+        let mut newer = prov.clone();
+        newer.model_sha256 = Some("00".repeat(32));
+        let e = eval_state(dir, &newer, 2).unwrap_err().to_string();
+        assert!(e.contains("made from other inputs"), "{e}");
     }
 }
