@@ -4,6 +4,7 @@ mod criteria;
 mod dataset;
 mod draw;
 mod events;
+mod experiment;
 mod net_info;
 mod net_route;
 mod routes;
