@@ -342,7 +342,7 @@ impl Report {
                     .map(|r| r.val_ade)
                     .filter(|x| x.is_finite())
                     .min_by(f64::total_cmp),
-                seconds: rows.iter().map(|r| r.seconds).sum(),
+                seconds: rows.iter().fold(0.0, |s, r| s + r.seconds),
             });
         }
         Ok(Report {
@@ -375,8 +375,9 @@ impl Report {
         let _ = writeln!(s, "# {}\n", self.title);
         let _ = writeln!(
             s,
-            "<!-- Written by `tat-sumo experiment {}`; edit the experiment file, not this. -->\n",
-            exp.path.display()
+            "<!-- Written by `tat-sumo experiment {}` (from `{}`); edit that file, not this. -->\n",
+            exp.file_from_root.display(),
+            exp.spec.root.display()
         );
         if !exp.spec.notes.trim().is_empty() {
             let _ = writeln!(s, "{}\n", exp.spec.notes.trim());
@@ -562,8 +563,9 @@ impl Report {
             s,
             "All at once: `tat-sumo experiment {}` (it trains what is missing, resumes what \
              is half done, skips what is done, then evaluates and writes these tables). \
-             Each step alone, run from the experiment's root (`{}` from the file's folder):\n",
-            exp.path.display(),
+             Each step alone, as it runs from the experiment's root (`{}` from the file's \
+             folder):\n",
+            exp.file_from_root.display(),
             exp.spec.root.display()
         );
         s.push_str("```sh\n");

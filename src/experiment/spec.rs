@@ -356,6 +356,9 @@ pub struct Experiment {
     pub path: PathBuf,
     /// The folder its paths are relative to.
     pub root: PathBuf,
+    /// The file as seen from `root` (where its commands run): relative when it lies
+    /// under `root`, else absolute.
+    pub file_from_root: PathBuf,
     pub spec: ExperimentFile,
 }
 
@@ -384,9 +387,14 @@ impl Experiment {
         })?;
         let folder = path.parent().unwrap_or(Path::new(""));
         let root = normalize(&folder.join(&spec.root));
+        let file_from_root = match (std::fs::canonicalize(path), std::fs::canonicalize(&root)) {
+            (Ok(f), Ok(r)) => f.strip_prefix(&r).map(Path::to_path_buf).unwrap_or(f),
+            _ => path.to_path_buf(),
+        };
         let exp = Experiment {
             path: path.to_path_buf(),
             root,
+            file_from_root,
             spec,
         };
         exp.check(text)?;
