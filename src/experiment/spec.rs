@@ -878,12 +878,10 @@ evaluation = "short"
             exp.model("sine-memory-pe").unwrap().paper["short"].ds,
             Some(37.89)
         );
-        // Paths are the repository's.
-        assert_eq!(
-            exp.resolve(Path::new("routes/x.xml")),
-            exp.root.join("routes/x.xml")
-        );
+        // Its root is the repository; paths are seen from there.
         assert!(exp.root.join("routes/town05_short.xml").is_file());
+        assert_eq!(exp.file_from_root, PathBuf::from("experiments/paper.toml"));
+        assert_eq!(exp.out_dir(), PathBuf::from("out/paper"));
     }
 
     #[test]
