@@ -9,6 +9,7 @@ mod net_route;
 mod routes;
 mod sensors;
 mod sim;
+mod stepped;
 mod towns;
 mod traci_mock;
 mod traci_sumo;

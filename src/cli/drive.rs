@@ -3,7 +3,7 @@
 
 use crate::agent::{AgentKind, AgentSpec};
 use crate::eval::batch::BatchConfig;
-use crate::net::{Net, NetInfo};
+use crate::net::Net;
 use crate::scenario::{Coords, RouteFile};
 use crate::sim::TrafficConfig;
 use clap::Args;
@@ -62,20 +62,12 @@ pub struct DriveArgs {
     pub events_per_km: f64,
 }
 
-/// Background vehicles per kilometre of drivable lane: the leaderboard's 120
-/// vehicles in Town05, spread over our town05's lanes.
-const VEHICLES_PER_LANE_KM: f64 = 6.3;
-/// The most background vehicles the default puts in any net (Town04's 200).
-const MAX_DEFAULT_VEHICLES: usize = 200;
-
 pub(crate) fn traffic(args: &DriveArgs, net: &Net) -> Option<TrafficConfig> {
     if args.no_traffic {
         return None;
     }
-    let km = NetInfo::of(net).drivable_km;
-    let vehicles = args.vehicles.unwrap_or_else(|| {
-        ((km * VEHICLES_PER_LANE_KM).round() as usize).min(MAX_DEFAULT_VEHICLES)
-    });
+    let density = TrafficConfig::leaderboard_density(net);
+    let vehicles = args.vehicles.unwrap_or(density.vehicles);
     let pedestrians = args.pedestrians.unwrap_or(vehicles / 2);
     Some(TrafficConfig {
         vehicles,

@@ -2,10 +2,14 @@
 //! sharded, and joining the shards.
 
 use super::drive::{batch_config, read_routes, report_route, AgentArgs, DriveArgs};
+use crate::agent::Agent;
 use crate::eval::batch::{merge_runs, run_batch, Shard};
+use crate::score::Results;
 use clap::Args;
 use std::path::PathBuf;
 use std::process::ExitCode;
+use std::sync::atomic::AtomicBool;
+use std::sync::Arc;
 
 #[derive(Debug, Args)]
 pub struct EvalArgs {
@@ -42,14 +46,29 @@ pub struct EvalArgs {
 }
 
 pub fn eval(args: EvalArgs) -> anyhow::Result<ExitCode> {
+    let make = crate::agent::factory(args.agent.spec())?;
+    eval_with(&args, &make, args.agent.spec().model_dir(), None)?;
+    Ok(ExitCode::SUCCESS)
+}
+
+/// `eval` with agents made by `make` instead of `--agent` (a Python host's agent;
+/// `model` is the model folder its provenance names). With `stop`, SUMO runs in a
+/// process group of its own and setting the flag ends the batch before its next tick
+/// with nothing recorded for the routes in progress: for a host that turns Ctrl-C
+/// into an exception instead of dying.
+pub fn eval_with(
+    args: &EvalArgs,
+    make: &(dyn Fn() -> Box<dyn Agent> + Sync),
+    model: Option<PathBuf>,
+    stop: Option<Arc<AtomicBool>>,
+) -> anyhow::Result<Results> {
     let (net_path, net, _) = super::routes::load(&args.routes, args.net.as_deref(), false)?;
     let routes = read_routes(&args.routes, &net, args.drive.carla_coords)?;
-    let make = crate::agent::factory(args.agent.spec())?;
     let mut cfg = batch_config(&args.drive, routes, net_path, &net, args.out.clone(), false);
     cfg.jobs = args.jobs.max(1);
     cfg.resume = args.resume;
     cfg.force = args.force;
-    cfg.model = args.agent.spec().model_dir();
+    cfg.model = model;
     cfg.only = args.only.clone();
     cfg.shard = args
         .shard
@@ -58,8 +77,10 @@ pub fn eval(args: EvalArgs) -> anyhow::Result<ExitCode> {
         .transpose()
         .map_err(anyhow::Error::msg)?;
     cfg.events.pinned = crate::scenario::events::read_scenarios(&args.routes)?;
+    cfg.episode.own_process_group = stop.is_some();
+    cfg.episode.stop = stop;
     let out = args.out.clone();
-    let results = run_batch(&cfg, &make, &|rec, ep, plan, net| {
+    let results = run_batch(&cfg, make, &|rec, ep, plan, net| {
         report_route(&out, rec, ep, plan, net)
     })?;
     if let Some(g) = &results.global_record {
@@ -72,7 +93,7 @@ pub fn eval(args: EvalArgs) -> anyhow::Result<ExitCode> {
         );
     }
     println!("results: {}", args.out.join("results.json").display());
-    Ok(ExitCode::SUCCESS)
+    Ok(results)
 }
 
 #[derive(Debug, Args)]

@@ -17,6 +17,7 @@ use crate::traci::{Client, Sumo, SumoConfig, TraciError};
 use crate::units::{Meters, MetersPerSecond, Seconds};
 use crate::world::{Ego, World};
 use std::path::PathBuf;
+use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::Arc;
 use std::time::{Duration, Instant};
 
@@ -61,6 +62,26 @@ pub struct TrafficConfig {
     pub pedestrians: usize,
 }
 
+/// Background vehicles per kilometre of drivable lane: the leaderboard's 120
+/// vehicles in Town05, spread over our town05's lanes.
+const VEHICLES_PER_LANE_KM: f64 = 6.3;
+/// The most background vehicles the default puts in any net (Town04's 200).
+const MAX_DEFAULT_VEHICLES: usize = 200;
+
+impl TrafficConfig {
+    /// The leaderboard's density scaled to `net` (its drivable lane length), with
+    /// half as many pedestrians as vehicles: what `eval` drives in unless told
+    /// otherwise.
+    pub fn leaderboard_density(net: &Net) -> TrafficConfig {
+        let km = crate::net::NetInfo::of(net).drivable_km;
+        let vehicles = ((km * VEHICLES_PER_LANE_KM).round() as usize).min(MAX_DEFAULT_VEHICLES);
+        TrafficConfig {
+            vehicles,
+            pedestrians: vehicles / 2,
+        }
+    }
+}
+
 /// How an episode runs.
 #[derive(Clone, Debug)]
 pub struct EpisodeConfig {
@@ -84,6 +105,13 @@ pub struct EpisodeConfig {
     /// The net's scene and sensor rig, shared between episodes; built for the episode
     /// when an agent or observer needs sensors and none is given.
     pub sensing: Option<Arc<Sensing>>,
+    /// Set from another thread to end the episode before its next tick: it then
+    /// returns [`EpisodeError::Stopped`] and makes no record (a host stopping a batch
+    /// on Ctrl-C, a stepped episode whose controller let go).
+    pub stop: Option<Arc<AtomicBool>>,
+    /// SUMO in a process group of its own (see [`SumoConfig::own_process_group`]):
+    /// for a host that handles Ctrl-C itself, with [`stop`](Self::stop).
+    pub own_process_group: bool,
 }
 
 impl EpisodeConfig {
@@ -100,7 +128,14 @@ impl EpisodeConfig {
             additional: Vec::new(),
             progress_every_s: None,
             sensing: None,
+            stop: None,
+            own_process_group: false,
         }
+    }
+
+    /// Whether [`stop`](Self::stop) is set.
+    pub fn stopped(&self) -> bool {
+        self.stop.as_ref().is_some_and(|s| s.load(Ordering::SeqCst))
     }
 }
 
@@ -201,6 +236,9 @@ pub enum EpisodeError {
     /// the first tick: a failure of the environment, not of the agent, so no record.
     #[error("SUMO could not start the episode{}", output_suffix(.output))]
     Sumo { source: TraciError, output: String },
+    /// [`EpisodeConfig::stop`] was set: the episode ended early and has no record.
+    #[error("the episode was stopped before its route ended")]
+    Stopped,
 }
 
 fn output_suffix(output: &str) -> String {
@@ -345,6 +383,7 @@ impl<'a> Episode<'a> {
         let mut sumo_cfg = SumoConfig::new(&cfg.net_path);
         sumo_cfg.seed = cfg.seed;
         sumo_cfg.gui = cfg.gui;
+        sumo_cfg.own_process_group = cfg.own_process_group;
         let ego_file = cfg.work_dir.join("ego.rou.xml");
         std::fs::write(
             &ego_file,
@@ -429,13 +468,19 @@ impl<'a> Episode<'a> {
     /// Start SUMO, insert the ego at the route's start, subscribe, clear its spawn
     /// point, then tick until the route ends. Returns the failure that ended the
     /// route, if any (SUMO dying mid-route is one: the route's record says so); an
-    /// error when SUMO could not get the ego to its first tick (nothing was driven).
+    /// error when SUMO could not get the ego to its first tick (nothing was driven),
+    /// or [`EpisodeError::Stopped`] when [`EpisodeConfig::stop`] was set (checked
+    /// before every tick, and after a failure: a SUMO killed with its host's
+    /// Ctrl-C is no crash of the route). SUMO is killed and reaped on return.
     pub async fn drive(
         &mut self,
         sumo_cfg: &SumoConfig,
         agent: &mut dyn Agent,
         observer: &mut dyn TickObserver,
     ) -> Result<Option<RouteStatus>, EpisodeError> {
+        if self.cfg.stopped() {
+            return Err(EpisodeError::Stopped);
+        }
         let sensing = self.sensing(agent, observer);
         let (sumo, c) = Sumo::start(sumo_cfg)
             .await
@@ -478,10 +523,19 @@ impl<'a> Episode<'a> {
         let max_ticks = ((self.criteria.timeout().0 + 10.0) / STEP_LENGTH_S) as u64;
         // None: the ticks ran out; Some(failure or none): the route ended.
         let mut ended = None;
+        let mut stopped = false;
         for tick in 0..max_ticks {
+            if self.cfg.stopped() {
+                stopped = true;
+                break;
+            }
             match self.tick(&mut live, &mut driver, tick).await {
                 Ok(Tick::Next) => continue,
                 Ok(Tick::Done) => ended = Some(None),
+                Err(e) if self.cfg.stopped() => {
+                    tracing::debug!(error = %e, "SUMO failed after the episode was stopped");
+                    stopped = true;
+                }
                 Err(e) => ended = Some(crashed(e, &live.sumo)),
             }
             break;
@@ -490,12 +544,16 @@ impl<'a> Episode<'a> {
         let model = driver.agent.inference_time();
         self.stages.model = model.min(self.stages.agent);
         self.stages.agent = self.stages.agent.saturating_sub(model);
+        if ended.is_none() && !stopped {
+            let _ = live.c.close().await;
+        }
+        // Killed and waited for here, so no SUMO outlives its episode, not even as a
+        // zombie in a host that runs many (a Python process stepping episodes).
+        let _ = live.sumo.kill().await;
         match ended {
+            _ if stopped => Err(EpisodeError::Stopped),
             Some(failure) => Ok(failure),
-            None => {
-                let _ = live.c.close().await;
-                Ok(None)
-            }
+            None => Ok(None),
         }
     }
 
@@ -557,6 +615,7 @@ impl<'a> Episode<'a> {
         self.stages.snapshot += t - t_start;
         let outcome = self.criteria.tick(&world);
         self.stages.criteria += t.elapsed();
+        d.observer.on_criteria(&self.criteria);
         if let Some(every) = cfg.progress_every_s {
             if ((time / STEP_LENGTH_S).round() as u64)
                 .is_multiple_of((every / STEP_LENGTH_S).round().max(1.0) as u64)

@@ -10,12 +10,15 @@
 //! [`EgoLink`] the ego's TraCI steps, [`StageTimes`] the wall time of each stage.
 //! Observers ([`TickObserver`]) see every tick: the training-data log
 //! (`dataset::FrameLogger`) and recordings (`draw::Recording`) plug in here.
+//! [`SteppedEpisode`] runs the same loop stepped from outside, one action per tick
+//! (the Python package's Gymnasium environment).
 
 mod ego;
 mod episode;
 pub mod events;
 mod observer;
 mod snapshot;
+mod stepped;
 
 pub use ego::EgoLink;
 pub use episode::{
@@ -25,3 +28,4 @@ pub use episode::{
 pub use events::{Event, EventRunner, EventState};
 pub use observer::{sensor_seed, NoObserver, TickObserver, TickView};
 pub use snapshot::{world_from_subscriptions, CONTEXT_VARS_PERSON, CONTEXT_VARS_VEHICLE};
+pub use stepped::{StepAction, StepError, StepSetup, StepView, Stepped, SteppedEpisode};

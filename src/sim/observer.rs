@@ -11,7 +11,7 @@ use crate::draw::Recording;
 use crate::geom::Point2;
 use crate::scenario::route_planner::RoadOption;
 use crate::scenario::PlannedRoute;
-use crate::score::RouteRecord;
+use crate::score::{RouteCriteria, RouteRecord};
 use crate::sensors::Observation;
 use crate::sensors::Sensors;
 use crate::world::World;
@@ -46,6 +46,10 @@ pub trait TickObserver: Send {
         Sensors::default()
     }
     fn on_tick(&mut self, view: &TickView<'_>);
+    /// The criteria have scored the tick's world (before the agent decides): route
+    /// completion and the infractions so far, for an observer that reports them as
+    /// they happen (a stepped episode's reward).
+    fn on_criteria(&mut self, _criteria: &RouteCriteria<'_>) {}
     /// The route is over (its record is final).
     fn on_finish(&mut self, _record: &RouteRecord) {}
 }

@@ -4,7 +4,8 @@
 //! buffer: a pipe nobody reads fills up and blocks SUMO. The tail goes into the error
 //! when SUMO fails to start. The child is spawned with `kill_on_drop`, so dropping
 //! [`Sumo`] stops it; it also stays in our process group, so a terminal's Ctrl-C
-//! reaches it. A program that handles Ctrl-C itself should call [`Sumo::kill`].
+//! reaches it — unless [`SumoConfig::own_process_group`] asks for a group of its own,
+//! for a host that handles Ctrl-C itself and ends its episodes (then drops [`Sumo`]).
 //!
 //! Whatever ends this process — SIGTERM, SIGKILL, a panic — SUMO must not outlive
 //! it: a SUMO whose client is gone waits for a connection forever, listening on
@@ -51,6 +52,11 @@ pub struct SumoConfig {
     pub client: ClientOptions,
     /// SUMO installation; located with [`SumoInstall::find`] when `None`.
     pub install: Option<SumoInstall>,
+    /// Start SUMO in a process group of its own, so that a terminal's Ctrl-C reaches
+    /// only this process: for a host that turns Ctrl-C into an exception instead of
+    /// dying (Python), which then ends its episodes itself. SUMO still dies with this
+    /// process (`PR_SET_PDEATHSIG`).
+    pub own_process_group: bool,
 }
 
 impl SumoConfig {
@@ -67,6 +73,7 @@ impl SumoConfig {
             start_timeout: Duration::from_secs(60),
             client: ClientOptions::default(),
             install: None,
+            own_process_group: false,
         }
     }
 
@@ -158,6 +165,10 @@ impl Sumo {
         let binary = if cfg.gui { "sumo-gui" } else { "sumo" };
         let mut std_cmd = install.command(binary);
         die_with_parent(&mut std_cmd);
+        #[cfg(unix)]
+        if cfg.own_process_group {
+            std::os::unix::process::CommandExt::process_group(&mut std_cmd, 0);
+        }
         let mut cmd = Command::from(std_cmd);
         cmd.args(cfg.args(port))
             .stdin(Stdio::null())
