@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
-# Set-up for a fresh machine: makes sure a SUMO >= 1.28 can be found and that the
-# project's .venv holds the Python packages the comparison tests and benchmarks use.
+# Set-up for a fresh machine: makes sure a SUMO >= 1.28 can be found, that the
+# project's .venv holds the Python packages the comparison tests and benchmarks use,
+# and that it holds the project's own Python package (tat_sumo), built from this
+# checkout.
 #
 # SUMO is looked for as tat-sumo itself looks for it: $SUMO_HOME/bin, PATH, .venv.
 # When none of version >= 1.28 is found, PyPI's eclipse-sumo==1.28.0 (sumo, netconvert,
@@ -43,11 +45,20 @@ if [[ ! -x $venv/bin/python ]]; then
 fi
 pkgs=("traci==$SUMO_PYPI_VERSION" "sumolib==$SUMO_PYPI_VERSION" "libsumo==$SUMO_PYPI_VERSION")
 [[ -z $found ]] && pkgs+=("eclipse-sumo==$SUMO_PYPI_VERSION")
-missing=()
-for p in "${pkgs[@]}"; do
-  name=${p%%==*}
-  "$venv/bin/python" -m pip show -q "$name" >/dev/null 2>&1 || missing+=("$p")
-done
+# The Python package's own needs (tat_sumo, below): numpy and gymnasium to run it,
+# pytest and safetensors for its tests, maturin to build it.
+pkgs+=(numpy "gymnasium>=1.0" pytest safetensors "maturin>=1.9,<2")
+# Which are missing, asked of the venv once (a pip call per package is slow).
+mapfile -t missing < <("$venv/bin/python" - "${pkgs[@]}" <<'PY'
+import re, sys
+from importlib.metadata import PackageNotFoundError, version
+for spec in sys.argv[1:]:
+    try:
+        version(re.split("[=<>]", spec)[0])
+    except PackageNotFoundError:
+        print(spec)
+PY
+)
 if ((${#missing[@]})); then
   echo "setup: installing ${missing[*]} into $venv" >&2
   "$venv/bin/python" -m pip install --disable-pip-version-check -q "${missing[@]}"
@@ -64,3 +75,20 @@ if [[ -z $found ]]; then
 fi
 version=$("$found" --version 2>/dev/null || true)
 echo "setup: using $found (${version%%$'\n'*})" >&2
+
+# The Python package tat_sumo (python/: PyO3 + maturin, a workspace member), built from
+# this checkout in release mode into .venv when it is missing or older than the
+# sources it is built from (a digest of them is kept beside it). It uses
+# $CARGO_TARGET_DIR like cargo (default target/), so it shares target/release with
+# `cargo build --release`.
+stamp="$venv/.tat_sumo.sources"
+digest=$(cd "$root" && { ls Cargo.toml Cargo.lock python/Cargo.toml python/pyproject.toml;
+  find src python/src python/tat_sumo -type f \( -name '*.rs' -o -name '*.py' \); } \
+  | LC_ALL=C sort | xargs sha256sum | sha256sum | cut -d' ' -f1)
+if [[ ! -f $stamp || $(<"$stamp") != "$digest" ]] \
+   || ! "$venv/bin/python" -c "import tat_sumo._native" >/dev/null 2>&1; then
+  echo "setup: building the Python package tat_sumo into $venv (release build; minutes the first time)" >&2
+  PATH="$venv/bin:$PATH" "$venv/bin/python" -m pip install --disable-pip-version-check -q \
+    --no-build-isolation --no-deps --force-reinstall "$root/python"
+  echo "$digest" >"$stamp"
+fi

@@ -1,8 +1,14 @@
 #!/usr/bin/env bash
-# The test command: set-up (SUMO into .venv when missing), then the whole test suite,
-# whose integration tests start real `sumo` processes.
+# The test command: set-up (SUMO and the Python package into .venv when missing), then
+# the whole test suite, whose integration tests start real `sumo` processes, then the
+# Python package's tests (pytest).
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 cd "$root"
 scripts/setup.sh
 cargo test --locked "$@"
+# The Python package's tests (python/tests): the Gymnasium environment, evaluate(),
+# datasets and weights; the comparisons with the command line use the binary cargo
+# test has just built.
+cargo build --locked --bin tat-sumo
+TAT_SUMO_BIN="${CARGO_TARGET_DIR:-$root/target}/debug/tat-sumo" .venv/bin/python -m pytest -q python/tests

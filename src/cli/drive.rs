@@ -28,7 +28,7 @@ pub struct AgentArgs {
 }
 
 impl AgentArgs {
-    pub(crate) fn spec(&self) -> AgentSpec {
+    pub fn spec(&self) -> AgentSpec {
         AgentSpec {
             kind: self.agent,
             model: self.model.clone(),
