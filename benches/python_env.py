@@ -8,7 +8,10 @@ through ``DrivingEnv.step`` with a pursuit controller computed in Python, then d
 the *same episode* (the same seed and the recorded controls, so the same ticks) in the
 Rust loop alone (``DrivingEnv.replay``: a Rust agent replays the controls, no Python
 per tick). Reports ms per tick side by side — Python's ``env.step`` wall time against
-the Rust loop's own tick — and the time from ``reset`` to the first observation
+the Rust loop's own tick — and, measured inside the Python run, how long the loop's
+thread waited for Python each tick (its agent stage: the view handed over, the numpy
+arrays made, the policy, the action back), and the time from ``reset`` to the first
+observation
 (SUMO started, the ego inserted, the first tick's sensors rendered). Rounds are
 interleaved (Python, Rust, Python, Rust, ...) and medians reported: this machine's
 speed drifts.
@@ -85,18 +88,23 @@ def main():
             stepped_loop_stages_ms={k: med(p["stages"][k] for p in py) for k in py[0]["stages"]},
         )
         row["overhead_ms"] = row["python_step_ms"] - row["rust_tick_ms"]
+        # Measured inside the Python run itself: the loop's agent stage is the time its
+        # thread waited for Python's action (the view handed over, numpy arrays made,
+        # the policy, the action back).
+        row["loop_waited_for_python_ms"] = row["stepped_loop_stages_ms"]["agent"]
         rows.append(row)
     if args.json:
         print(json.dumps(rows, indent=1))
         return
     print(f"route {args.route} of routes/town05_short.xml, seed {args.seed}, "
           f"medians of {args.rounds} interleaved rounds")
-    print("| sensors | ticks | Rust loop ms/tick | Python env.step ms/tick | overhead ms/tick | "
-          "reset -> first obs ms | env made ms |")
-    print("| --- | ---: | ---: | ---: | ---: | ---: | ---: |")
+    print("| sensors | ticks | Rust loop alone, ms/tick | Python env.step, ms/tick | difference | "
+          "loop waiting for Python, ms/tick | reset -> first obs, ms | env made, ms |")
+    print("| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: |")
     for r in rows:
         print(f"| {r['sensors']} | {r['ticks']} | {r['rust_tick_ms']:.3f} | {r['python_step_ms']:.3f} | "
-              f"{r['overhead_ms']:.3f} | {r['reset_to_first_obs_ms']:.0f} | {r['env_construct_ms']:.0f} |")
+              f"{r['overhead_ms']:+.3f} | {r['loop_waited_for_python_ms']:.3f} | "
+              f"{r['reset_to_first_obs_ms']:.0f} | {r['env_construct_ms']:.0f} |")
     for r in rows:
         st = {k: round(v, 3) for k, v in r["rust_stages_ms"].items() if v > 0.0005}
         print(f"Rust loop stages ({r['sensors']}): {st}")

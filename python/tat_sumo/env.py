@@ -53,6 +53,11 @@ from ._paths import resolve
 # CARLA's commands; VOID (-1, no plan left) is shown as LANEFOLLOW, as the agents do.
 _LANEFOLLOW = 4
 
+# Bounds of the observation's numbers (never reached while a route runs: a target
+# point is tens of metres ahead, and a route ends once the ego is 30 m off it).
+_TARGET_MAX_M = 1000.0
+_SPEED_MAX = 100.0
+
 # Every other status ("Completed", deviated, blocked) terminates the episode.
 _TRUNCATED = {"Failed - Agent timed out", "Failed"}
 
@@ -131,9 +136,9 @@ class DrivingEnv(gym.Env):
             obs["camera"] = spaces.Box(0, 255, (ch, cw, 3), np.uint8)
         if "lidar" in sensors:
             obs["lidar"] = spaces.Box(0.0, 1.0, (2, br, bc), np.float32)
-        obs["target_point"] = spaces.Box(-np.inf, np.inf, (2,), np.float32)
+        obs["target_point"] = spaces.Box(-_TARGET_MAX_M, _TARGET_MAX_M, (2,), np.float32)
         obs["command"] = spaces.Discrete(6, start=1)
-        obs["speed"] = spaces.Box(0.0, np.inf, (1,), np.float32)
+        obs["speed"] = spaces.Box(0.0, _SPEED_MAX, (1,), np.float32)
         self.observation_space = spaces.Dict(obs)
         if action == "control":
             self.action_space = spaces.Box(np.array([-1, 0, 0], np.float32),
@@ -156,10 +161,10 @@ class DrivingEnv(gym.Env):
             obs["camera"] = np.frombuffer(v["camera"], np.uint8).reshape(ch, cw, 3).copy()
         if "lidar" in self.observation_space.spaces:
             obs["lidar"] = np.frombuffer(v["lidar"], np.float32).reshape(2, br, bc).copy()
-        obs["target_point"] = np.array(v["target"], np.float32)
+        obs["target_point"] = np.clip(np.array(v["target"], np.float32), -_TARGET_MAX_M, _TARGET_MAX_M)
         cmd = v["command"]
         obs["command"] = np.int64(cmd if 1 <= cmd <= 6 else _LANEFOLLOW)
-        obs["speed"] = np.array([max(v["speed"], 0.0)], np.float32)
+        obs["speed"] = np.array([min(max(v["speed"], 0.0), _SPEED_MAX)], np.float32)
         return obs
 
     @staticmethod
@@ -189,6 +194,21 @@ class DrivingEnv(gym.Env):
     # -- the Gymnasium API --------------------------------------------------------
 
     def reset(self, *, seed=None, options=None):
+        try:
+            return self._reset(seed, options)
+        except KeyboardInterrupt:
+            self.close()
+            raise
+
+    def step(self, action):
+        try:
+            return self._step(action)
+        except KeyboardInterrupt:
+            # Ctrl-C ends the episode and its SUMO before it reaches the caller.
+            self.close()
+            raise
+
+    def _reset(self, seed, options):
         super().reset(seed=seed)
         if seed is None:
             seed = int(self.np_random.integers(0, 2**31 - 1))
@@ -201,7 +221,7 @@ class DrivingEnv(gym.Env):
         self._last_obs = self._obs(v)
         return self._last_obs, self._info(v)
 
-    def step(self, action):
+    def _step(self, action):
         if self._ended:
             raise RuntimeError("step() without a running episode: call reset() first")
         try:

@@ -7,6 +7,7 @@ import signal
 import subprocess
 import sys
 import textwrap
+import time
 
 import gymnasium
 import numpy as np
@@ -25,11 +26,14 @@ def toward_target(obs, speed=4.0, n=4):
 
 
 def test_passes_gymnasiums_env_checker():
-    env = tat_sumo.DrivingEnv()
+    # Made by gymnasium.make, so the checker also makes it with render_mode="rgb_array"
+    # and checks close() twice.
+    env = gymnasium.make("tat_sumo/Route-v0").unwrapped
     try:
-        check_env(env, skip_render_check=True)
+        check_env(env)
     finally:
         env.close()
+    gc.collect()
     assert sumo_children() == []
 
 
@@ -189,7 +193,7 @@ CTRL_C_SCRIPT = textwrap.dedent("""
     sys.path.insert(0, sys.argv[1])
     import tat_sumo
     from conftest import sumo_children
-    env = tat_sumo.DrivingEnv(sensors=(), traffic=False)
+    env = tat_sumo.DrivingEnv(sensors=("lidar",), traffic=False)
     env.reset(seed=0)
     print("ready", sumo_children()[0], flush=True)
     try:
@@ -203,7 +207,11 @@ CTRL_C_SCRIPT = textwrap.dedent("""
 """)
 
 
-def test_ctrl_c_ends_sumo_with_the_episode():
+@pytest.mark.parametrize("to", ["group", "process"])
+def test_ctrl_c_ends_sumo_with_the_episode(to):
+    """A terminal's Ctrl-C (SIGINT to the foreground group) and a SIGINT to the Python
+    process alone (SUMO gets none, so only the env can end it) both end SUMO before the
+    KeyboardInterrupt reaches the script."""
     tests = os.path.dirname(os.path.abspath(__file__))
     p = subprocess.Popen([sys.executable, "-c", CTRL_C_SCRIPT, tests], stdout=subprocess.PIPE,
                          stderr=subprocess.PIPE, text=True, start_new_session=True)
@@ -212,12 +220,16 @@ def test_ctrl_c_ends_sumo_with_the_episode():
         assert first[0] == "ready", p.stderr.read()
         sumo = int(first[1])
         assert pid_alive(sumo)
-        # A terminal's Ctrl-C goes to the whole foreground process group.
-        os.killpg(p.pid, signal.SIGINT)
+        time.sleep(1.0)  # into its loop of steps
+        if to == "group":
+            os.killpg(p.pid, signal.SIGINT)
+        else:
+            os.kill(p.pid, signal.SIGINT)
         out, err = p.communicate(timeout=60)
     finally:
         if p.poll() is None:
             p.kill()
+    # SUMO had ended when the interrupt reached the script, not only with the process.
     assert out.split() == ["interrupted", "0"], (out, err)
     assert "KeyboardInterrupt" in err and p.returncode != 0
     assert not pid_alive(sumo)

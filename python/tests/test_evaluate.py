@@ -3,13 +3,17 @@ line writes; a Python agent drives and sees its sensors; its mistakes are except
 
 import json
 import os
+import signal
+import subprocess
 import sys
+import textwrap
+import time
 
 import numpy as np
 import pytest
 
 import tat_sumo
-from conftest import ROOT, run_cli, sumo_children
+from conftest import ROOT, pid_alive, run_cli, sumo_children
 
 sys.path.insert(0, os.path.join(ROOT, "examples"))
 
@@ -133,3 +137,35 @@ def test_bad_agents_and_arguments_are_refused_clearly(tmp_path):
     with pytest.raises(FileNotFoundError, match="no usable model"):
         tat_sumo.agents.TAT(model=tmp_path / "no-model")
     assert sumo_children() == []
+
+
+EVAL_SCRIPT = textwrap.dedent("""
+    import sys
+    import tat_sumo
+    print("start", flush=True)
+    tat_sumo.evaluate(tat_sumo.agents.Expert(), route_ids=["0", "1", "2"], out=sys.argv[1])
+""")
+
+
+def test_ctrl_c_stops_an_evaluation_without_recording_the_routes_in_progress(tmp_path):
+    p = subprocess.Popen([sys.executable, "-c", EVAL_SCRIPT, str(tmp_path)], stdout=subprocess.PIPE,
+                         stderr=subprocess.PIPE, text=True, start_new_session=True)
+    try:
+        assert p.stdout.readline().strip() == "start"
+        time.sleep(2.0)  # SUMO started, a route being driven
+        running = sumo_children(p.pid)
+        assert running, "a route is being driven"
+        os.killpg(p.pid, signal.SIGINT)  # as a terminal's Ctrl-C
+        out, err = p.communicate(timeout=60)
+    finally:
+        if p.poll() is None:
+            p.kill()
+    assert "KeyboardInterrupt" in err and p.returncode != 0, err[-2000:]
+    # SUMO got no Ctrl-C of its own: no route was recorded as a crash, and the routes
+    # finished before are kept for resume=True.
+    if (tmp_path / "results.json").exists():
+        with open(tmp_path / "results.json") as f:
+            records = json.load(f)["_checkpoint"]["records"]
+        assert len(records) < 3
+        assert all(r["status"] != "Failed - Simulation crashed" for r in records), records
+    assert not any(pid_alive(pid) for pid in running)
