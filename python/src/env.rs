@@ -11,7 +11,7 @@
 use crate::{anyhow_error, input_error, SimulationError};
 use pyo3::exceptions::{PyRuntimeError, PyValueError};
 use pyo3::prelude::*;
-use pyo3::types::{PyBytes, PyDict, PyList};
+use pyo3::types::{PyByteArray, PyDict, PyList};
 use std::path::PathBuf;
 use std::sync::{Arc, Mutex};
 use std::time::Duration;
@@ -126,18 +126,30 @@ fn infraction_list<'py>(py: Python<'py>, all: &[Infraction]) -> PyResult<Bound<'
     Ok(l)
 }
 
+/// A sensor's bytes, when it was rendered.
+type Buffer<'py> = Option<Bound<'py, PyByteArray>>;
+
 /// The camera's RGB bytes (H × W × 3) and the BEV's f32 bytes (2 × H × W, native
-/// order), when rendered.
-fn sensor_bytes<'py>(
-    py: Python<'py>,
-    obs: &Observation,
-) -> (Option<Bound<'py, PyBytes>>, Option<Bound<'py, PyBytes>>) {
-    let camera = obs.camera.as_ref().map(|c| PyBytes::new(py, &c.rgb));
-    let bev = obs.bev.as_ref().map(|b| {
-        let bytes: Vec<u8> = b.data.iter().flat_map(|v| v.to_ne_bytes()).collect();
-        PyBytes::new(py, &bytes)
-    });
-    (camera, bev)
+/// order), when rendered: written once, into fresh bytearrays that numpy wraps as
+/// they are (writable, and never shared between two observations).
+fn sensor_bytes<'py>(py: Python<'py>, obs: &Observation) -> PyResult<(Buffer<'py>, Buffer<'py>)> {
+    let camera = match &obs.camera {
+        Some(c) => Some(PyByteArray::new_with(py, c.rgb.len(), |buf| {
+            buf.copy_from_slice(&c.rgb);
+            Ok(())
+        })?),
+        None => None,
+    };
+    let bev = match &obs.bev {
+        Some(b) => Some(PyByteArray::new_with(py, b.data.len() * 4, |buf| {
+            for (out, v) in buf.chunks_exact_mut(4).zip(&b.data) {
+                out.copy_from_slice(&v.to_ne_bytes());
+            }
+            Ok(())
+        })?),
+        None => None,
+    };
+    Ok((camera, bev))
 }
 
 fn view_dict<'py>(py: Python<'py>, v: &StepView) -> PyResult<Bound<'py, PyDict>> {
@@ -147,7 +159,7 @@ fn view_dict<'py>(py: Python<'py>, v: &StepView) -> PyResult<Bound<'py, PyDict>>
     d.set_item("speed", v.speed.0)?;
     d.set_item("target", (v.target.x, v.target.y))?;
     d.set_item("command", v.command.value())?;
-    let (camera, bev) = sensor_bytes(py, &v.observation);
+    let (camera, bev) = sensor_bytes(py, &v.observation)?;
     d.set_item("camera", camera)?;
     d.set_item("lidar", bev)?;
     d.set_item("ego", (v.ego.x, v.ego.y, v.ego.yaw))?;

@@ -158,9 +158,10 @@ class DrivingEnv(gym.Env):
         (ch, cw), (br, bc) = self._shapes
         obs = {}
         if "camera" in self.observation_space.spaces:
-            obs["camera"] = np.frombuffer(v["camera"], np.uint8).reshape(ch, cw, 3).copy()
+            # Fresh bytearrays from Rust: wrapped, not copied (writable, never shared).
+            obs["camera"] = np.frombuffer(v["camera"], np.uint8).reshape(ch, cw, 3)
         if "lidar" in self.observation_space.spaces:
-            obs["lidar"] = np.frombuffer(v["lidar"], np.float32).reshape(2, br, bc).copy()
+            obs["lidar"] = np.frombuffer(v["lidar"], np.float32).reshape(2, br, bc)
         obs["target_point"] = np.clip(np.array(v["target"], np.float32), -_TARGET_MAX_M, _TARGET_MAX_M)
         cmd = v["command"]
         obs["command"] = np.int64(cmd if 1 <= cmd <= 6 else _LANEFOLLOW)

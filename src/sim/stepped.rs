@@ -27,7 +27,7 @@ use crate::scenario::events::ScenarioSpec;
 use crate::scenario::route_planner::RoadOption;
 use crate::scenario::{PlannedRoute, RouteSpec};
 use crate::score::{Infraction, RouteCriteria};
-use crate::sensors::{Observation, SensorRig, Sensors};
+use crate::sensors::{CameraFrame, Observation, SensorRig, Sensors};
 use crate::units::{MetersPerSecond, Percent, Seconds};
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::mpsc::{self, Receiver, RecvTimeoutError, SyncSender};
@@ -56,7 +56,8 @@ pub struct StepView {
     /// The route planner's target point (ego frame) and command.
     pub target: Point2,
     pub command: RoadOption,
-    /// The sensors asked for, rendered with the episode's rig.
+    /// The sensors asked for, rendered with the episode's rig. The camera's RGB
+    /// only: its depth and semantic images are left empty (not copied out).
     pub observation: Observation,
     /// The ego's pose (net frame): for logs, not for agents that should not know it.
     pub ego: Pose2,
@@ -333,7 +334,7 @@ impl Agent for Outside {
             speed: input.speed,
             target: input.target,
             command: input.command,
-            observation: input.observation.cloned().unwrap_or_default(),
+            observation: input.observation.map(rgb_and_bev).unwrap_or_default(),
             ego: input.world.ego.pose,
             route_completion,
             infractions,
@@ -355,6 +356,22 @@ impl Agent for Outside {
                 Ok(AgentOutput::new(Control::STOP, Vec::new()))
             }
         }
+    }
+}
+
+/// What a view carries of a tick's sensors: the BEV and the camera's RGB (a tick's
+/// depth and semantic images would double what is copied, and nobody outside reads
+/// them).
+fn rgb_and_bev(o: &Observation) -> Observation {
+    Observation {
+        bev: o.bev.clone(),
+        camera: o.camera.as_ref().map(|c| CameraFrame {
+            width: c.width,
+            height: c.height,
+            rgb: c.rgb.clone(),
+            depth: Vec::new(),
+            semantic: Vec::new(),
+        }),
     }
 }
 
