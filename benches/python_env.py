@@ -106,8 +106,9 @@ def main():
               f"{r['overhead_ms']:+.3f} | {r['loop_waited_for_python_ms']:.3f} | "
               f"{r['reset_to_first_obs_ms']:.0f} | {r['env_construct_ms']:.0f} |")
     for r in rows:
-        st = {k: round(v, 3) for k, v in r["rust_stages_ms"].items() if v > 0.0005}
-        print(f"Rust loop stages ({r['sensors']}): {st}")
+        for name, key in (("Rust loop alone", "rust_stages_ms"), ("stepped from Python", "stepped_loop_stages_ms")):
+            st = {k: round(v, 3) for k, v in r[key].items() if v > 0.0005}
+            print(f"{name} ({r['sensors']}), ms/tick by stage: {st}")
 
 
 if __name__ == "__main__":

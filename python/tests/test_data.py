@@ -109,3 +109,21 @@ def test_weights_round_trip_through_numpy_safetensors(tmp_path):
         tat_sumo.agents.TAT(model=copy_model(tmp_path / "wrong", wrong))
     with pytest.raises(ValueError, match="image: shape"):
         ref.forward(**{**x, "image": x["image"][:, :10]})
+
+
+def test_weights_rewritten_by_numpy_drive_the_route_as_the_shipped_ones(tmp_path):
+    """`--agent tat-ct --model DIR` with the shipped weights and with the same weights
+    read and rewritten (float32) by safetensors.numpy: the same drive, record for
+    record."""
+    as_f32 = {k: v.astype(np.float32) for k, v in load_file(os.path.join(SHIPPED, "model.safetensors")).items()}
+    rewritten = copy_model(tmp_path / "rewritten", as_f32)
+    kw = dict(route_ids=["0"], vehicles=20, pedestrians=10)
+    a = tat_sumo.evaluate(tat_sumo.agents.TAT(model=SHIPPED), out=tmp_path / "shipped", **kw)
+    b = tat_sumo.evaluate(tat_sumo.agents.TAT(model=rewritten), out=tmp_path / "numpy", **kw)
+    from test_evaluate import blank_wall_clock
+
+    assert a["_checkpoint"]["records"][0]["meta"]["duration_game"] > 5
+    assert blank_wall_clock(a) == blank_wall_clock(b)
+    with open(tmp_path / "numpy" / "provenance.json") as f:
+        p = json.load(f)
+    assert p["agent"] == "tat-ct" and p["model_sha256"]
