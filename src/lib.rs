@@ -56,7 +56,8 @@
 //! - [`train`]: training samples from the logs (sensors re-rendered, augmented).
 //! - [`sim`]: one episode, tick by tick: SUMO, world snapshot, agent, vehicle model,
 //!   criteria; episode observers; the scripted-event runner (events' commands as TraCI
-//!   calls).
+//!   calls); the same episode stepped from outside, one action per tick (the Python
+//!   package's environment).
 //! - [`eval`]: the batch runner (jobs, resume, shards, merge), provenance (what a
 //!   results folder was made from) and scenario regression.
 //! - [`bench`](mod@bench): measured speed beside the alternatives (`tat-sumo bench`).

@@ -323,11 +323,11 @@ impl Env {
             };
             let spec = file.routes[index].clone();
             let plan = plan_route(&net_model, &spec, &PlanOptions::default()).map_err(|e| {
+                // The planner's message names the route and the keypoint.
                 PyValueError::new_err(format!(
-                    "{}:{}: route {}: {}",
+                    "{}:{}: {}",
                     routes.display(),
                     spec.line,
-                    spec.id,
                     crate::chain(&e)
                 ))
             })?;
