@@ -169,3 +169,16 @@ def test_ctrl_c_stops_an_evaluation_without_recording_the_routes_in_progress(tmp
         assert len(records) < 3
         assert all(r["status"] != "Failed - Simulation crashed" for r in records), records
     assert not any(pid_alive(pid) for pid in running)
+
+
+def test_resume_continues_a_stopped_evaluation(tmp_path):
+    first = tat_sumo.evaluate(tat_sumo.agents.Expert(), route_ids=["0"], out=tmp_path)
+    (done,) = first["_checkpoint"]["records"]
+    with pytest.raises(ValueError, match="--resume"):
+        tat_sumo.evaluate(tat_sumo.agents.Expert(), route_ids=["0", "1"], out=tmp_path)
+    both = tat_sumo.evaluate(tat_sumo.agents.Expert(), route_ids=["0", "1"], out=tmp_path, resume=True)
+    records = both["_checkpoint"]["records"]
+    assert [r["route_id"] for r in records] == ["RouteScenario_0", "RouteScenario_1"]
+    assert records[0] == done, "route 0 was kept, not driven again"
+    with pytest.raises(ValueError, match="another run"):
+        tat_sumo.evaluate(tat_sumo.agents.Expert(), route_ids=["0", "1"], out=tmp_path, resume=True, seed=3)
