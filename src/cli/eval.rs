@@ -2,10 +2,14 @@
 //! sharded, and joining the shards.
 
 use super::drive::{batch_config, read_routes, report_route, AgentArgs, DriveArgs};
+use crate::agent::Agent;
 use crate::eval::batch::{merge_runs, run_batch, BatchConfig, Shard};
+use crate::score::Results;
 use clap::Args;
 use std::path::PathBuf;
 use std::process::ExitCode;
+use std::sync::atomic::AtomicBool;
+use std::sync::Arc;
 
 #[derive(Debug, Args)]
 pub struct EvalArgs {
@@ -63,10 +67,28 @@ pub(crate) fn prepare(args: &EvalArgs) -> anyhow::Result<BatchConfig> {
 }
 
 pub fn eval(args: EvalArgs) -> anyhow::Result<ExitCode> {
-    let cfg = prepare(&args)?;
     let make = crate::agent::factory(args.agent.spec())?;
+    eval_with(&args, &make, args.agent.spec().model_dir(), None)?;
+    Ok(ExitCode::SUCCESS)
+}
+
+/// `eval` with agents made by `make` instead of `--agent` (a Python host's agent;
+/// `model` is the model folder its provenance names). With `stop`, SUMO runs in a
+/// process group of its own and setting the flag ends the batch before its next tick
+/// with nothing recorded for the routes in progress: for a host that turns Ctrl-C
+/// into an exception instead of dying.
+pub fn eval_with(
+    args: &EvalArgs,
+    make: &(dyn Fn() -> Box<dyn Agent> + Sync),
+    model: Option<PathBuf>,
+    stop: Option<Arc<AtomicBool>>,
+) -> anyhow::Result<Results> {
+    let mut cfg = prepare(args)?;
+    cfg.model = model;
+    cfg.episode.own_process_group = stop.is_some();
+    cfg.episode.stop = stop;
     let out = args.out.clone();
-    let results = run_batch(&cfg, &make, &|rec, ep, plan, net| {
+    let results = run_batch(&cfg, make, &|rec, ep, plan, net| {
         report_route(&out, rec, ep, plan, net)
     })?;
     if let Some(g) = &results.global_record {
@@ -79,7 +101,7 @@ pub fn eval(args: EvalArgs) -> anyhow::Result<ExitCode> {
         );
     }
     println!("results: {}", args.out.join("results.json").display());
-    Ok(ExitCode::SUCCESS)
+    Ok(results)
 }
 
 #[derive(Debug, Args)]
