@@ -99,6 +99,7 @@ impl SampleSet {
             augment_max_rotation_deg,
             augment_max_shift_m,
             validation_share,
+            ..SampleConfig::default()
         };
         let set = py
             .detach(|| tat_sumo::train::SampleSet::open(&dirs, split, &cfg))
