@@ -445,17 +445,7 @@ impl Report {
             .map(|m| exp.model(m.get_ref()).expect("checked"))
             .collect();
         // The paper's Table 2 order; a paper column only where the paper has numbers.
-        let kinds = [
-            InfractionKind::CollisionPedestrian,
-            InfractionKind::CollisionVehicle,
-            InfractionKind::CollisionLayout,
-            InfractionKind::RedLight,
-            InfractionKind::StopSign,
-            InfractionKind::OutsideRouteLanes,
-            InfractionKind::RouteDeviation,
-            InfractionKind::RouteTimeout,
-            InfractionKind::VehicleBlocked,
-        ];
+        let kinds = InfractionKind::TABLE_ORDER;
         let has_paper = |k: InfractionKind| {
             models
                 .iter()

@@ -87,6 +87,21 @@ impl InfractionKind {
         InfractionKind::VehicleBlocked,
     ];
 
+    /// Every kind in the leaderboard's table order (`global_record`'s labels, the
+    /// paper's Table 2): collisions, red lights, stop signs, off-road, deviations,
+    /// timeouts, blocked.
+    pub const TABLE_ORDER: [InfractionKind; 9] = [
+        InfractionKind::CollisionPedestrian,
+        InfractionKind::CollisionVehicle,
+        InfractionKind::CollisionLayout,
+        InfractionKind::RedLight,
+        InfractionKind::StopSign,
+        InfractionKind::OutsideRouteLanes,
+        InfractionKind::RouteDeviation,
+        InfractionKind::RouteTimeout,
+        InfractionKind::VehicleBlocked,
+    ];
+
     /// The key of this kind in a record's `infractions`.
     pub const fn key(self) -> &'static str {
         match self {

@@ -338,17 +338,7 @@ pub const LABELS: [&str; 12] = [
 ];
 
 /// Infraction keys in the order of [`LABELS`] (after the three scores).
-const LABEL_KINDS: [InfractionKind; 9] = [
-    InfractionKind::CollisionPedestrian,
-    InfractionKind::CollisionVehicle,
-    InfractionKind::CollisionLayout,
-    InfractionKind::RedLight,
-    InfractionKind::StopSign,
-    InfractionKind::OutsideRouteLanes,
-    InfractionKind::RouteDeviation,
-    InfractionKind::RouteTimeout,
-    InfractionKind::VehicleBlocked,
-];
+const LABEL_KINDS: [InfractionKind; 9] = InfractionKind::TABLE_ORDER;
 
 impl GlobalRecord {
     /// The global record of `records` (leaderboard 1.0 `compute_global_statistics`).
