@@ -658,3 +658,59 @@ fn a_config_without_heads_has_none() {
     let cfg: ModelConfig = serde_json::from_value(v).unwrap();
     assert!(!cfg.heads.any());
 }
+
+/// Our CPU kernels train the same model as candle's own ops: from the same weights,
+/// ten SGD steps on the same batches (dropout on) end with the same loss and weights
+/// up to float rounding, for the Transfuser and image-only backbones. A
+/// kernel that got a gradient wrong (or kept a stale buffer between calls) would
+/// drift here while a single-call comparison passes.
+#[test]
+fn training_with_our_kernels_follows_candles_own_ops() {
+    use super::kernels::set_enabled;
+    let dev = Device::Cpu;
+    for cfg in [
+        tiny(DecoderKind::TatCt),
+        tiny(DecoderKind::Gru).with_backbone(BackboneKind::Resnet34),
+    ] {
+        let run = |ours: bool| -> (f32, Vec<f32>) {
+            set_enabled(ours);
+            let (model, varmap) = DrivingModel::init(&cfg, &dev, 11).unwrap();
+            // Plain SGD: Adam's normalised steps would turn rounding in a near-zero
+            // gradient into a whole step either way.
+            let mut opt = candle_nn::SGD::new(varmap.all_vars(), 1e-3).unwrap();
+            let mut last = 0.0;
+            for step in 0..10 {
+                let data = batch(&cfg, 4, 100 + step);
+                let l = loss(&model.forward(&inputs(&data), Mode::Train).unwrap(), &data);
+                last = l.to_scalar::<f32>().unwrap();
+                opt.backward_step(&l).unwrap();
+            }
+            let mut weights: Vec<f32> = Vec::new();
+            let mut names: Vec<_> = varmap.data().lock().unwrap().keys().cloned().collect();
+            names.sort();
+            for n in names {
+                let v = varmap.data().lock().unwrap()[&n].clone();
+                weights.extend(v.flatten_all().unwrap().to_vec1::<f32>().unwrap());
+            }
+            set_enabled(true);
+            (last, weights)
+        };
+        let (l_ours, w_ours) = run(true);
+        let (l_stock, w_stock) = run(false);
+        assert!(
+            (l_ours - l_stock).abs() <= 1e-3 * l_stock.abs().max(1.0),
+            "{:?}: loss {l_ours} with our kernels, {l_stock} with candle's",
+            cfg.decoder.kind
+        );
+        let worst = w_ours
+            .iter()
+            .zip(&w_stock)
+            .map(|(a, b)| (a - b).abs())
+            .fold(0f32, f32::max);
+        assert!(
+            worst < 1e-4,
+            "{:?}: weights differ by {worst}",
+            cfg.decoder.kind
+        );
+    }
+}
