@@ -10,6 +10,10 @@
 # libsumo of the same version are always installed there (sumolib checks `net info`,
 # traci and libsumo are what `bench traci` compares against).
 #
+# `setup.sh --no-python` skips building the Python package (scripts/tat-sumo, which
+# only needs SUMO, passes it: a change under src/ would otherwise rebuild the package
+# in release before every run).
+#
 # PyTorch is deliberately not installed (no test needs it; the wheel is several GB):
 # `tat-sumo bench model` compares against it when it is there, after
 #   .venv/bin/python -m pip install torch
@@ -81,6 +85,9 @@ echo "setup: using $found (${version%%$'\n'*})" >&2
 # sources it is built from (a digest of them is kept beside it). It uses
 # $CARGO_TARGET_DIR like cargo (default target/), so it shares target/release with
 # `cargo build --release`.
+if [[ ${1:-} == --no-python ]]; then
+  exit 0
+fi
 stamp="$venv/.tat_sumo.sources"
 digest=$(cd "$root" && { ls Cargo.toml Cargo.lock python/Cargo.toml python/pyproject.toml;
   find src python/src python/tat_sumo -type f \( -name '*.rs' -o -name '*.py' \); } \
