@@ -199,6 +199,33 @@ impl DrivingState {
     }
 }
 
+/// The path the heads' speed is driven along: the waypoints, unless the first two
+/// lie within [`HEADS_MIN_PATH_M`] of the ego, as when the waypoint decoder says
+/// "stand" while the speed head says "go" (the start after a stop, the very case the
+/// heads are for). The aim point of such bunched waypoints is a few centimetres from
+/// the ego and its angle is noise, so the ego then heads for the route's target
+/// point (ego frame), which the model sees too. Waypoints that are unusable for the
+/// controller (too few, non-finite) are kept, so that it stops.
+fn heads_path(waypoints: &[Point2], target: Point2) -> Vec<Point2> {
+    let bunched = waypoints.len() >= 2
+        && waypoints[1].coords.norm() < HEADS_MIN_PATH_M
+        && waypoints[..2]
+            .iter()
+            .all(|w| w.x.is_finite() && w.y.is_finite());
+    let dir = target.coords.try_normalize(1e-6);
+    match dir {
+        Some(d) if bunched && target.x > 0.0 => {
+            vec![Point2::from(d), Point2::from(2.0 * d)]
+        }
+        _ => waypoints.to_vec(),
+    }
+}
+
+/// The second waypoint (1 s ahead) closer than this to the ego, metres, is no path
+/// for [`heads_path`]: the slowest moving speed class (2 m/s) puts the expert's
+/// second waypoint ~2 m ahead.
+const HEADS_MIN_PATH_M: f64 = 0.5;
+
 /// A trained model driving the ego.
 pub struct NeuralAgent {
     name: String,
@@ -489,8 +516,9 @@ impl Agent for NeuralAgent {
                 // The heads give the speed, the waypoints the path.
                 Some(state) if state.speed.is_some() || red => {
                     let desired = if red { 0.0 } else { state.speed.unwrap_or(0.0) };
+                    let path = heads_path(&self.waypoints, input.target);
                     self.controller
-                        .step_forced(&self.waypoints, speed, MetersPerSecond(desired))
+                        .step_forced(&path, speed, MetersPerSecond(desired))
                 }
                 _ => self.controller.step(&self.waypoints, speed),
             },
@@ -559,6 +587,32 @@ mod tests {
         assert!(s.stop_for_light());
         let p = s.light_stop.unwrap();
         assert!((p - 1.0 / (1.0 + (-3f64).exp())).abs() < 1e-6, "{p}");
+    }
+
+    #[test]
+    fn the_heads_drive_along_the_waypoints_or_toward_the_target_when_they_bunch() {
+        let spread = [Point2::new(1.0, 0.1), Point2::new(2.0, 0.3)];
+        let target = Point2::new(10.0, -10.0);
+        assert_eq!(heads_path(&spread, target), spread.to_vec());
+        // Bunched at the ego: toward the target point, 1 m and 2 m out.
+        let bunched = [Point2::new(0.05, 0.01), Point2::new(0.1, 0.02)];
+        let p = heads_path(&bunched, target);
+        let h = std::f64::consts::FRAC_1_SQRT_2;
+        assert!((p[0] - Point2::new(h, -h)).norm() < 1e-12, "{p:?}");
+        assert!(
+            (p[1] - Point2::new(2.0 * h, -2.0 * h)).norm() < 1e-12,
+            "{p:?}"
+        );
+        // A target behind the ego or at it is no direction: the waypoints stay.
+        assert_eq!(
+            heads_path(&bunched, Point2::new(-5.0, 1.0)),
+            bunched.to_vec()
+        );
+        assert_eq!(heads_path(&bunched, Point2::origin()), bunched.to_vec());
+        // Unusable waypoints stay unusable (the controller stops on them).
+        let nan = [Point2::new(f64::NAN, 0.0), Point2::new(0.0, 0.0)];
+        assert!(heads_path(&nan, target)[0].x.is_nan());
+        assert!(heads_path(&[], target).is_empty());
     }
 
     #[test]
