@@ -64,6 +64,15 @@ impl Drive {
             .sum()
     }
 
+    /// Infractions of `kind` on this drive, driven any distance or none.
+    fn raw_count(&self, kind: InfractionKind) -> f64 {
+        let i = InfractionKind::ALL
+            .iter()
+            .position(|a| *a == kind)
+            .expect("every kind is in ALL");
+        self.counts[i] as f64
+    }
+
     fn score(&self, m: Metric) -> f64 {
         match m {
             Metric::Ds => self.ds,
@@ -112,6 +121,24 @@ impl Cell {
             let km: Vec<f64> = self.drives.iter().map(|d| d.km).collect();
             stats::rate(&c, &km, resamples, seed)
         }
+    }
+}
+
+impl Cell {
+    /// The mean count of `kind` per record (route × seed), every record counted.
+    fn per_route(&self, kind: InfractionKind, resamples: usize, seed: u64) -> Option<Estimate> {
+        if !self.complete() {
+            return None;
+        }
+        let seed = seed
+            ^ Fnv1a::of(&format!(
+                "{}/{}/per-route/{}",
+                self.evaluation,
+                self.model,
+                kind.key()
+            ));
+        let xs: Vec<f64> = self.drives.iter().map(|d| d.raw_count(kind)).collect();
+        stats::mean(&xs, resamples, seed)
     }
 }
 
@@ -193,6 +220,8 @@ pub struct CellSummary {
     pub per_km: BTreeMap<&'static str, Option<Estimate>>,
     /// Infraction counts by record key.
     pub counts: BTreeMap<&'static str, usize>,
+    /// Infractions per record (route × seed) by record key.
+    pub per_route: BTreeMap<&'static str, Option<Estimate>>,
 }
 
 /// One claim's test.
@@ -277,6 +306,10 @@ impl Report {
                     .enumerate()
                     .map(|(i, k)| (k.key(), c.drives.iter().map(|d| d.counts[i]).sum()))
                     .collect();
+                let per_route = InfractionKind::ALL
+                    .iter()
+                    .map(|k| (k.key(), c.per_route(*k, b.resamples, b.seed)))
+                    .collect();
                 CellSummary {
                     evaluation: c.evaluation.clone(),
                     model: c.model.clone(),
@@ -289,6 +322,7 @@ impl Report {
                     km: c.drives.iter().map(|d| d.km).sum(),
                     per_km,
                     counts,
+                    per_route,
                 }
             })
             .collect();
@@ -397,6 +431,7 @@ impl Report {
             match t.kind {
                 TableKind::Scores => self.scores_table(&mut s, exp, t),
                 TableKind::Infractions => self.infractions_table(&mut s, exp, t),
+                TableKind::Levers => self.levers_table(&mut s, exp, t),
             }
             s.push('\n');
         }
@@ -479,6 +514,51 @@ impl Report {
                 }
                 cells.push(measured(c, 2, |c| c.per_km.get(k.key()).copied().flatten()));
             }
+            row(s, &cells);
+        }
+    }
+
+    /// One row per model: the scores, the infractions issue 15 aims at as counts per
+    /// route (its goal is stated per route), and what the row cost to train.
+    fn levers_table(&self, s: &mut String, exp: &Experiment, t: &super::spec::TableSpec) {
+        const KINDS: [(InfractionKind, &str); 3] = [
+            (InfractionKind::RedLight, "Red lights / route"),
+            (
+                InfractionKind::CollisionVehicle,
+                "Vehicle collisions / route",
+            ),
+            (InfractionKind::VehicleBlocked, "Blocked / route"),
+        ];
+        let e = t.evaluations[0].get_ref();
+        let label = eval_label(exp, e);
+        let mut head: Vec<String> = vec!["Change".into()];
+        head.extend(["DS", "RC", "IS"].map(|m| format!("{label} {m}")));
+        head.extend(KINDS.map(|(_, l)| l.to_string()));
+        head.push("Training (h, epochs)".into());
+        row(s, &head);
+        row(s, &vec!["---".to_string(); head.len()]);
+        for m in &t.models {
+            let spec = exp.model(m.get_ref()).expect("checked");
+            let c = self.cell(e, m.get_ref());
+            let mut cells = vec![
+                spec.row.clone(),
+                measured(c, 2, |c| c.ds),
+                measured(c, 2, |c| c.rc),
+                measured(c, 2, |c| c.is),
+            ];
+            for (k, _) in KINDS {
+                cells.push(measured(c, 2, |c| {
+                    c.per_route.get(k.key()).copied().flatten()
+                }));
+            }
+            cells.push(
+                self.runs
+                    .iter()
+                    .find(|r| r.model == *m.get_ref())
+                    .map_or("—".into(), |r| {
+                        format!("{:.2} ({}/{})", r.seconds / 3600.0, r.epochs_done, r.epochs)
+                    }),
+            );
             row(s, &cells);
         }
     }
@@ -794,6 +874,11 @@ title = "T2"
 kind = "infractions"
 evaluations = ["e"]
 models = ["a", "b"]
+[[tables]]
+title = "Levers"
+kind = "levers"
+evaluations = ["e"]
+models = ["a", "c"]
 [[claims]]
 claim = "A beats B"
 model = "a"
@@ -903,6 +988,31 @@ evaluation = "e"
         );
         assert!(md.contains("| A beats B (DS: Model A vs Model B) | Town X | 50.00 vs 40.00 (+10.00) | +10.00 [+10.00, +10.00] (55.00 vs 45.00) | 6 | holds |"), "{md}");
         assert!(md.contains("| not run | 0 | — |"), "{md}");
+        // Levers: per route, every record counted (a: 0,1,0 hits on each seed).
+        let per_route = a.per_route["collisions_vehicle"].unwrap();
+        assert!((per_route.value - 2.0 / 6.0).abs() < 1e-12, "{per_route:?}");
+        assert!(
+            md.contains("| Change | Town X DS | Town X RC | Town X IS | Red lights / route | Vehicle collisions / route | Blocked / route | Training (h, epochs) |"),
+            "{md}"
+        );
+        assert!(
+            md.contains(&format!(
+                "| Model A | 55.00 [{:.2}, {:.2}] | 100.00 [100.00, 100.00] |",
+                e.lo, e.hi
+            )),
+            "{md}"
+        );
+        assert!(
+            md.contains(&format!(
+                "| 0.00 [0.00, 0.00] | {:.2} [{:.2}, {:.2}] | 0.00 [0.00, 0.00] | 0.00 (0/1) |",
+                per_route.value, per_route.lo, per_route.hi
+            )),
+            "{md}"
+        );
+        assert!(
+            md.contains("| Model C | 1/6 | 1/6 | 1/6 | 1/6 | 1/6 | 1/6 | 0.00 (0/1) |"),
+            "{md}"
+        );
         assert!(
             md.contains("--out evals/e/b/seed-1") || md.contains("evals/e/b/seed-1"),
             "{md}"

@@ -213,6 +213,9 @@ pub enum TableKind {
     Scores,
     /// DS and the infractions per km (the paper's Table 2), on one evaluation.
     Infractions,
+    /// Issue 15's table of levers, on one evaluation: DS, RC, IS, red lights,
+    /// vehicle collisions and blocks per route, and each row's training time.
+    Levers,
 }
 
 /// One table of the report.
@@ -585,13 +588,13 @@ impl Experiment {
                     t.title.clone(),
                 ));
             }
-            if t.kind == TableKind::Infractions && t.evaluations.len() != 1 {
+            if t.kind != TableKind::Scores && t.evaluations.len() != 1 {
                 return Err(at(
                     t.evaluations[0].span(),
                     el,
                     "evaluations",
                     Problem::Invalid {
-                        expected: "one evaluation for an infractions table".into(),
+                        expected: "one evaluation for an infractions or levers table".into(),
                         found: t.evaluations.len().to_string(),
                     },
                 ));
