@@ -29,6 +29,8 @@ struct Blind {
     offset_range: (usize, usize),
     progress: usize,
     ctl: WaypointController,
+    /// Mark every output as a fallback controller's.
+    fallback: bool,
 }
 
 impl Blind {
@@ -41,6 +43,7 @@ impl Blind {
             offset_range: (0, usize::MAX),
             progress: 0,
             ctl: WaypointController::default(),
+            fallback: false,
         }
     }
 }
@@ -95,7 +98,12 @@ impl Agent for Blind {
             .map(|k| pose.world_to_ego(line.point_at(here + self.speed * 0.5 * k as f64)))
             .collect();
         let control = self.ctl.step(&wps, input.speed);
-        Ok(AgentOutput::new(control, wps))
+        let out = AgentOutput::new(control, wps);
+        Ok(if self.fallback {
+            out.from_fallback()
+        } else {
+            out
+        })
     }
 }
 
@@ -244,10 +252,21 @@ fn running_a_red_light_is_one_red_light_infraction() {
     });
     let dir = tempfile::tempdir().unwrap();
     let add = all_red(&net, dir.path());
-    let r = drive(&path, spec, Blind::new(6.0), |c| {
+    let r = drive(&path, spec.clone(), Blind::new(6.0), |c| {
         c.episode.additional.push(add.clone())
     });
     assert_eq!(r.count(InfractionKind::RedLight), 1, "{:?}", counts(&r));
+    assert_eq!(r.meta.fallback_red_lights, 0, "the agent itself ran it");
+    // The same drive by a fallback controller: the red light is blamed on it.
+    let creep = Blind {
+        fallback: true,
+        ..Blind::new(6.0)
+    };
+    let r = drive(&path, spec, creep, |c| {
+        c.episode.additional.push(add.clone())
+    });
+    assert_eq!(r.count(InfractionKind::RedLight), 1, "{:?}", counts(&r));
+    assert_eq!(r.meta.fallback_red_lights, 1);
 }
 
 #[test]

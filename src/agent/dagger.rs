@@ -153,6 +153,7 @@ impl Agent for DaggerAgent {
             },
             waypoints: expert.waypoints,
             labels: expert.labels,
+            fallback: !drives && learner.fallback,
         })
     }
 

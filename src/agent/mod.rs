@@ -71,6 +71,10 @@ pub struct AgentOutput {
     pub waypoints: Vec<Point2>,
     /// The privileged expert's reasons, logged with its frames; `None` for others.
     pub labels: Option<crate::dataset::ExpertLabels>,
+    /// This tick's control came from a fallback controller (Transfuser 2022's creep),
+    /// not from the agent's model: the episode blames red lights run just after on
+    /// the fallback (`meta.fallback_red_lights` of the route's record).
+    pub fallback: bool,
 }
 
 impl AgentOutput {
@@ -80,7 +84,14 @@ impl AgentOutput {
             control,
             waypoints,
             labels: None,
+            fallback: false,
         }
+    }
+
+    /// The same, marked as a fallback controller's.
+    pub fn from_fallback(mut self) -> Self {
+        self.fallback = true;
+        self
     }
 }
 

@@ -492,8 +492,10 @@ impl Agent for NeuralAgent {
             .as_ref()
             .is_some_and(DrivingState::stop_for_light);
         let creep = self.creep.filter(|_| !red);
+        let mut fallback = false;
         let control = match creep {
             Some(c) if self.creep_state.step(&c, input.time.0, input.speed.0) => {
+                fallback = true;
                 // An image-only model has no LiDAR to check the box with.
                 let blocked = input
                     .observation
@@ -523,7 +525,8 @@ impl Agent for NeuralAgent {
                 _ => self.controller.step(&self.waypoints, speed),
             },
         };
-        Ok(AgentOutput::new(control, self.waypoints.clone()))
+        let out = AgentOutput::new(control, self.waypoints.clone());
+        Ok(if fallback { out.from_fallback() } else { out })
     }
 }
 

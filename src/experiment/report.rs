@@ -31,6 +31,8 @@ pub struct Drive {
     pub km: f64,
     /// Infractions by kind, in the order of [`InfractionKind::ALL`].
     pub counts: [usize; 9],
+    /// Of the red lights, those a fallback controller ran (`meta.fallback_red_lights`).
+    pub fallback_red_lights: usize,
 }
 
 impl Drive {
@@ -43,6 +45,7 @@ impl Drive {
             is: r.scores.score_penalty.0,
             km: r.km_driven(),
             counts: InfractionKind::ALL.map(|k| r.count(k)),
+            fallback_red_lights: r.meta.fallback_red_lights,
         }
     }
 
@@ -222,6 +225,9 @@ pub struct CellSummary {
     pub counts: BTreeMap<&'static str, usize>,
     /// Infractions per record (route × seed) by record key.
     pub per_route: BTreeMap<&'static str, Option<Estimate>>,
+    /// Red lights a fallback controller ran, and on how many records.
+    pub fallback_red_lights: usize,
+    pub records_pushed_by_fallback: usize,
 }
 
 /// One claim's test.
@@ -323,6 +329,12 @@ impl Report {
                     per_km,
                     counts,
                     per_route,
+                    fallback_red_lights: c.drives.iter().map(|d| d.fallback_red_lights).sum(),
+                    records_pushed_by_fallback: c
+                        .drives
+                        .iter()
+                        .filter(|d| d.fallback_red_lights > 0)
+                        .count(),
                 }
             })
             .collect();
@@ -534,6 +546,7 @@ impl Report {
         let mut head: Vec<String> = vec!["Change".into()];
         head.extend(["DS", "RC", "IS"].map(|m| format!("{label} {m}")));
         head.extend(KINDS.map(|(_, l)| l.to_string()));
+        head.push("Red lights by a fallback (routes)".into());
         head.push("Training (h, epochs)".into());
         row(s, &head);
         row(s, &vec!["---".to_string(); head.len()]);
@@ -551,6 +564,13 @@ impl Report {
                     c.per_route.get(k.key()).copied().flatten()
                 }));
             }
+            cells.push(match c {
+                Some(c) if c.complete => format!(
+                    "{} ({} of {})",
+                    c.fallback_red_lights, c.records_pushed_by_fallback, c.records
+                ),
+                _ => "—".into(),
+            });
             cells.push(
                 self.runs
                     .iter()
@@ -808,6 +828,7 @@ mod tests {
                 duration_game: 10.0,
                 duration_system: 1.0,
                 route_length: 500.0,
+                fallback_red_lights: 0,
             },
         }
     }
@@ -992,7 +1013,7 @@ evaluation = "e"
         let per_route = a.per_route["collisions_vehicle"].unwrap();
         assert!((per_route.value - 2.0 / 6.0).abs() < 1e-12, "{per_route:?}");
         assert!(
-            md.contains("| Change | Town X DS | Town X RC | Town X IS | Red lights / route | Vehicle collisions / route | Blocked / route | Training (h, epochs) |"),
+            md.contains("| Change | Town X DS | Town X RC | Town X IS | Red lights / route | Vehicle collisions / route | Blocked / route | Red lights by a fallback (routes) | Training (h, epochs) |"),
             "{md}"
         );
         assert!(
@@ -1004,13 +1025,13 @@ evaluation = "e"
         );
         assert!(
             md.contains(&format!(
-                "| 0.00 [0.00, 0.00] | {:.2} [{:.2}, {:.2}] | 0.00 [0.00, 0.00] | 0.00 (0/1) |",
+                "| 0.00 [0.00, 0.00] | {:.2} [{:.2}, {:.2}] | 0.00 [0.00, 0.00] | 0 (0 of 6) | 0.00 (0/1) |",
                 per_route.value, per_route.lo, per_route.hi
             )),
             "{md}"
         );
         assert!(
-            md.contains("| Model C | 1/6 | 1/6 | 1/6 | 1/6 | 1/6 | 1/6 | 0.00 (0/1) |"),
+            md.contains("| Model C | 1/6 | 1/6 | 1/6 | 1/6 | 1/6 | 1/6 | — | 0.00 (0/1) |"),
             "{md}"
         );
         assert!(

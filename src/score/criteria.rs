@@ -979,6 +979,7 @@ impl<'a> RouteCriteria<'a> {
             duration_game: self.elapsed().0,
             duration_system: info.duration_system.0,
             route_length: info.route_length.0,
+            fallback_red_lights: 0,
         };
         RouteRecord::from_events(
             info.index,

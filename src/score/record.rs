@@ -175,6 +175,16 @@ pub struct RouteMeta {
     pub duration_system: f64,
     /// Keypoint polyline length, metres.
     pub route_length: f64,
+    /// Of the route's red lights, those run while a fallback controller drove the
+    /// agent's ego or just after (`sim::episode::FALLBACK_BLAME_S`): tat-sumo's, not
+    /// the leaderboard's; written only when there are any, so leaderboard tools read
+    /// every record as before.
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub fallback_red_lights: usize,
+}
+
+fn is_zero(n: &usize) -> bool {
+    *n == 0
 }
 
 /// One route's record.

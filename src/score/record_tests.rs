@@ -34,6 +34,7 @@ fn record(index: usize, events: &[Infraction], rc: f64, reached: bool, length: f
             duration_game: 10.0 * (index + 1) as f64,
             duration_system: 1.0,
             route_length: length,
+            fallback_red_lights: 0,
         },
         LeaderboardVersion::V1_0,
     )
@@ -203,6 +204,7 @@ fn one_route_file_is_byte_identical_to_pythons() {
         duration_game: 1.5,
         duration_system: 2.25,
         route_length: 70.71,
+        fallback_red_lights: 0,
     };
     let mut res = Results::new(1);
     res.upsert(rec);
@@ -210,6 +212,21 @@ fn one_route_file_is_byte_identical_to_pythons() {
     // And it reads back to the same thing.
     let back = Results::parse(ONE_ROUTE, "one.json".as_ref()).expect("parses");
     assert_eq!(back, res);
+}
+
+#[test]
+fn red_lights_of_a_fallback_are_in_meta_only_when_there_are_any() {
+    let mut rec = record(0, &[], 100.0, true, 70.71);
+    rec.meta.fallback_red_lights = 2;
+    let mut res = Results::new(1);
+    res.upsert(rec);
+    let json = res.to_json();
+    assert!(json.contains("\"fallback_red_lights\": 2"), "{json}");
+    let back = Results::parse(&json, "one.json".as_ref()).expect("parses");
+    assert_eq!(back.records[0].meta.fallback_red_lights, 2);
+    // A leaderboard file (no such key) reads as none.
+    let lb = Results::parse(ONE_ROUTE, "one.json".as_ref()).expect("parses");
+    assert_eq!(lb.records[0].meta.fallback_red_lights, 0);
 }
 
 /// Keys and nesting of a JSON value, leaves replaced by their JSON type.

@@ -100,6 +100,19 @@ pub fn summary_markdown(results: &Results) -> String {
         for (label, value) in LABELS.iter().zip(g.values()).skip(3) {
             let _ = writeln!(s, "| {label} | {value} |");
         }
+        let pushed: Vec<String> = results
+            .records
+            .iter()
+            .filter(|r| r.meta.fallback_red_lights > 0)
+            .map(|r| format!("{} ({})", r.route_id, r.meta.fallback_red_lights))
+            .collect();
+        if !pushed.is_empty() {
+            let _ = writeln!(
+                s,
+                "\nRed lights run while a fallback controller (the creep) drove or just after: {}.",
+                pushed.join(", ")
+            );
+        }
         if let Some(ex) = &g.meta.exceptions {
             let _ = writeln!(s, "\n## Routes not completed\n");
             for (id, index, status) in ex {

@@ -11,7 +11,9 @@ use crate::net::Net;
 use crate::scenario::events::ScenarioSpec;
 use crate::scenario::route_planner::{sparse_plan, RoutePlanner};
 use crate::scenario::{demand_xml, DemandConfig, DemandEdges, PlannedRoute, RouteSpec};
-use crate::score::{FinishInfo, Infraction, RouteCriteria, RouteRecord, RouteStatus};
+use crate::score::{
+    FinishInfo, Infraction, InfractionKind, RouteCriteria, RouteRecord, RouteStatus,
+};
 use crate::sensors::Sensing;
 use crate::traci::{Client, Sumo, SumoConfig, TraciError};
 use crate::units::{Meters, MetersPerSecond, Seconds};
@@ -309,8 +311,18 @@ pub struct Episode<'a> {
     driven: Vec<Point2>,
     /// Ticks the agent failed on.
     agent_errors: usize,
+    /// The last time a fallback controller drove (see [`AgentOutput::fallback`]), s.
+    last_fallback: Option<f64>,
+    /// Red lights run within [`FALLBACK_BLAME_S`] of a fallback's control.
+    fallback_red_lights: usize,
     stages: StageTimes,
 }
+
+/// A red light run this long after a fallback controller last drove is the
+/// fallback's, seconds: the creep drives 1.5 s at a walking pace, and the stop-line
+/// test fires when the ego's front has crossed, which can be after the creep let go
+/// (the model then drives on from beyond the line).
+pub const FALLBACK_BLAME_S: f64 = 3.0;
 
 /// SUMO running with the ego in it, between two ticks.
 struct Live {
@@ -367,6 +379,8 @@ impl<'a> Episode<'a> {
             events: EventRunner::new(net, plan, events)?,
             driven: Vec::new(),
             agent_errors: 0,
+            last_fallback: None,
+            fallback_red_lights: 0,
             stages: StageTimes::default(),
         })
     }
@@ -632,6 +646,13 @@ impl<'a> Episode<'a> {
         }
         for inf in &outcome.infractions {
             log_infraction(&world, inf);
+            let blamed = self
+                .last_fallback
+                .is_some_and(|t| time - t <= FALLBACK_BLAME_S + 1e-9);
+            if inf.kind == InfractionKind::RedLight && blamed {
+                self.fallback_red_lights += 1;
+                tracing::info!(route = %plan.id, "the red light was run by the fallback controller");
+            }
         }
         if outcome.terminate.is_some() {
             return Ok(Tick::Done);
@@ -664,6 +685,9 @@ impl<'a> Episode<'a> {
             }
         };
         self.stages.agent += t.elapsed();
+        if output.as_ref().is_some_and(|o| o.fallback) {
+            self.last_fallback = Some(time);
+        }
         let control = output.as_ref().map_or(Control::STOP, |o| o.control);
         let t = Instant::now();
         d.observer.on_tick(&TickView {
@@ -708,12 +732,13 @@ impl<'a> Episode<'a> {
         duration_system: Seconds,
         failure: Option<RouteStatus>,
     ) -> EpisodeOutcome {
-        let record = self.criteria.clone().finish(FinishInfo {
+        let mut record = self.criteria.clone().finish(FinishInfo {
             index: self.index,
             route_length: Meters(spec.keypoint_length()),
             duration_system,
             failure: failure.clone(),
         });
+        record.meta.fallback_red_lights = self.fallback_red_lights;
         if let Some(f) = failure {
             tracing::warn!(route = %spec.id, status = f.as_str(), "route ended by a failure");
         }

@@ -284,6 +284,7 @@ impl Agent for ExpertAgent {
             control,
             waypoints,
             labels: Some(labels),
+            fallback: false,
         })
     }
 }
