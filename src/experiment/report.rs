@@ -55,16 +55,7 @@ impl Drive {
         if self.km <= 0.0 {
             return 0.0;
         }
-        kinds
-            .iter()
-            .map(|k| {
-                let i = InfractionKind::ALL
-                    .iter()
-                    .position(|a| a == k)
-                    .expect("every kind is in ALL");
-                self.counts[i] as f64
-            })
-            .sum()
+        kinds.iter().map(|&k| self.raw_count(k)).sum()
     }
 
     /// Infractions of `kind` on this drive, driven any distance or none.
