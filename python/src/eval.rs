@@ -255,6 +255,7 @@ pub fn check_agent(py: Python<'_>, kind: &str, model: Option<String>, creep: boo
         kind,
         model: model.map(Into::into),
         creep,
+        ..AgentSpec::new(kind)
     };
     py.detach(|| tat_sumo::agent::build(&spec).map(drop))
         .map_err(|e| input_error(&e))

@@ -3,7 +3,7 @@
 //! agent of a kind.
 
 use super::expert::ExpertAgent;
-use super::neural::{Creep, LoadError, NeuralAgent};
+use super::neural::{Creep, HeadsUse, LoadError, NeuralAgent};
 use super::Agent;
 use std::path::PathBuf;
 
@@ -68,13 +68,14 @@ impl std::fmt::Display for AgentKind {
 }
 
 /// Which agent drives: its kind, the model directory of a neural agent (default
-/// [`AgentKind::default_model_dir`]), and whether a neural agent gets the creep
-/// controller.
+/// [`AgentKind::default_model_dir`]), whether a neural agent gets the creep
+/// controller, and how a model with driving-state heads uses them.
 #[derive(Clone, Debug, PartialEq)]
 pub struct AgentSpec {
     pub kind: AgentKind,
     pub model: Option<PathBuf>,
     pub creep: bool,
+    pub heads: HeadsUse,
 }
 
 impl AgentSpec {
@@ -84,6 +85,7 @@ impl AgentSpec {
             kind,
             model: None,
             creep: true,
+            heads: HeadsUse::default(),
         }
     }
 
@@ -125,6 +127,7 @@ pub fn build(spec: &AgentSpec) -> Result<Box<dyn Agent>, BuildError> {
             source,
         }
     })?;
+    let agent = agent.with_heads_use(spec.heads);
     Ok(Box::new(if spec.creep {
         agent.with_creep(Creep::default())
     } else {
@@ -170,7 +173,7 @@ mod tests {
         let spec = AgentSpec {
             kind: AgentKind::TatCt,
             model: Some("/nonexistent/model".into()),
-            creep: true,
+            ..AgentSpec::new(AgentKind::TatCt)
         };
         let err = build(&spec).err().unwrap().to_string();
         assert!(

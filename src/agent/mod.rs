@@ -23,6 +23,7 @@ mod kind;
 pub mod neural;
 
 pub use kind::{build, factory, AgentKind, AgentSpec, BuildError, MODEL_EVERY_TICKS};
+pub use neural::HeadsUse;
 
 use crate::control::Control;
 use crate::geom::Point2;

@@ -199,6 +199,50 @@ impl DrivingState {
     }
 }
 
+/// How a model with driving-state heads drives (`--heads`; models without heads
+/// ignore it).
+#[derive(
+    Clone, Copy, Debug, Default, PartialEq, Eq, clap::ValueEnum, serde::Serialize, serde::Deserialize,
+)]
+#[serde(rename_all = "kebab-case")]
+pub enum HeadsUse {
+    /// The speed head gives the speed (0 at a predicted red), the waypoints the path
+    /// (TransFuser++'s way); the creep yields to a predicted red.
+    #[default]
+    Drive,
+    /// The waypoints drive, as without heads; the light head only holds the creep
+    /// back at a predicted red. A light head that mistakes green for red then costs
+    /// a creep, not a standstill.
+    Gate,
+}
+
+/// What drives the ego at a tick.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Driver {
+    /// The creep controller (Transfuser 2022's fallback).
+    Creep,
+    /// The heads' speed, m/s, along the waypoints' path.
+    HeadsSpeed(f64),
+    /// The waypoints alone (TAT.md's PID).
+    Waypoints,
+}
+
+impl HeadsUse {
+    /// Who drives, given the heads' latest outputs; `creep_due` (which advances the
+    /// creep's clock) is asked only when a creep may drive: never past a predicted red.
+    fn driver(self, state: Option<&DrivingState>, creep_due: impl FnOnce() -> bool) -> Driver {
+        let red = state.is_some_and(DrivingState::stop_for_light);
+        if !red && creep_due() {
+            return Driver::Creep;
+        }
+        match (self, state) {
+            (HeadsUse::Drive, Some(_)) if red => Driver::HeadsSpeed(0.0),
+            (HeadsUse::Drive, Some(DrivingState { speed: Some(v), .. })) => Driver::HeadsSpeed(*v),
+            _ => Driver::Waypoints,
+        }
+    }
+}
+
 /// The path the heads' speed is driven along: the waypoints, unless the first two
 /// lie within [`HEADS_MIN_PATH_M`] of the ego, as when the waypoint decoder says
 /// "stand" while the speed head says "go" (the start after a stop, the very case the
@@ -239,6 +283,7 @@ pub struct NeuralAgent {
     device: Device,
     creep: Option<Creep>,
     creep_state: CreepState,
+    heads_use: HeadsUse,
     /// The heads' latest outputs (models with driving-state heads).
     state: Option<DrivingState>,
     /// Wall time in [`infer`](Self::infer) since the last reset.
@@ -292,6 +337,7 @@ impl NeuralAgent {
             device,
             creep: None,
             creep_state: CreepState::default(),
+            heads_use: HeadsUse::default(),
             state: None,
             inference: std::time::Duration::ZERO,
             pool: rayon::ThreadPoolBuilder::new()
@@ -311,6 +357,12 @@ impl NeuralAgent {
     /// With Transfuser 2022's creep controller (see [`Creep`]).
     pub fn with_creep(mut self, creep: Creep) -> Self {
         self.creep = Some(creep);
+        self
+    }
+
+    /// Its heads (if the model has any) used this way.
+    pub fn with_heads_use(mut self, heads_use: HeadsUse) -> Self {
+        self.heads_use = heads_use;
         self
     }
 
@@ -486,16 +538,12 @@ impl Agent for NeuralAgent {
             ));
         }
         let speed = input.speed;
-        // A creep never pushes the ego past a light its head sees as red.
-        let red = self
-            .state
-            .as_ref()
-            .is_some_and(DrivingState::stop_for_light);
-        let creep = self.creep.filter(|_| !red);
-        let mut fallback = false;
-        let control = match creep {
-            Some(c) if self.creep_state.step(&c, input.time.0, input.speed.0) => {
-                fallback = true;
+        let (creep, creep_state) = (self.creep, &mut self.creep_state);
+        let driver = self.heads_use.driver(self.state.as_ref(), || {
+            creep.is_some_and(|c| creep_state.step(&c, input.time.0, speed.0))
+        });
+        let control = match (driver, creep) {
+            (Driver::Creep, Some(c)) => {
                 // An image-only model has no LiDAR to check the box with.
                 let blocked = input
                     .observation
@@ -514,17 +562,14 @@ impl Agent for NeuralAgent {
                     u
                 }
             }
-            _ => match &self.state {
-                // The heads give the speed, the waypoints the path.
-                Some(state) if state.speed.is_some() || red => {
-                    let desired = if red { 0.0 } else { state.speed.unwrap_or(0.0) };
-                    let path = heads_path(&self.waypoints, input.target);
-                    self.controller
-                        .step_forced(&path, speed, MetersPerSecond(desired))
-                }
-                _ => self.controller.step(&self.waypoints, speed),
-            },
+            (Driver::HeadsSpeed(v), _) => {
+                let path = heads_path(&self.waypoints, input.target);
+                self.controller
+                    .step_forced(&path, speed, MetersPerSecond(v))
+            }
+            _ => self.controller.step(&self.waypoints, speed),
         };
+        let fallback = driver == Driver::Creep;
         let out = AgentOutput::new(control, self.waypoints.clone());
         Ok(if fallback { out.from_fallback() } else { out })
     }
@@ -590,6 +635,44 @@ mod tests {
         assert!(s.stop_for_light());
         let p = s.light_stop.unwrap();
         assert!((p - 1.0 / (1.0 + (-3f64).exp())).abs() < 1e-6, "{p}");
+    }
+
+    #[test]
+    fn heads_drive_or_gate_and_no_creep_passes_a_predicted_red() {
+        let state = |speed: f64, light_stop: f64| DrivingState {
+            speed: Some(speed),
+            light_stop: Some(light_stop),
+        };
+        let (red, green) = (state(4.0, 0.9), state(4.0, 0.1));
+        let due = || true;
+        let never = || false;
+        let asked = std::cell::Cell::new(false);
+        let watched = || {
+            asked.set(true);
+            true
+        };
+        for heads in [HeadsUse::Drive, HeadsUse::Gate] {
+            // At a predicted red the creep's clock is not even asked.
+            assert_ne!(heads.driver(Some(&red), watched), Driver::Creep);
+            assert!(!asked.get());
+            assert_eq!(heads.driver(Some(&green), due), Driver::Creep);
+            // Without heads (or a state yet) the waypoints drive, the creep as due.
+            assert_eq!(heads.driver(None, never), Driver::Waypoints);
+            assert_eq!(heads.driver(None, due), Driver::Creep);
+        }
+        assert_eq!(HeadsUse::Drive.driver(Some(&red), due), Driver::HeadsSpeed(0.0));
+        assert_eq!(HeadsUse::Drive.driver(Some(&green), never), Driver::HeadsSpeed(4.0));
+        assert_eq!(HeadsUse::Gate.driver(Some(&red), due), Driver::Waypoints);
+        assert_eq!(HeadsUse::Gate.driver(Some(&green), never), Driver::Waypoints);
+        // A light head alone (no speed head): a red stops the driving heads.
+        let light_only = DrivingState {
+            speed: None,
+            light_stop: Some(0.9),
+        };
+        assert_eq!(
+            HeadsUse::Drive.driver(Some(&light_only), due),
+            Driver::HeadsSpeed(0.0)
+        );
     }
 
     #[test]

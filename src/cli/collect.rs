@@ -80,7 +80,7 @@ pub fn collect(args: CollectArgs) -> anyhow::Result<ExitCode> {
     let learner_spec = args.learner.map(|kind| crate::agent::AgentSpec {
         kind,
         model: args.model.clone(),
-        creep: true,
+        ..crate::agent::AgentSpec::new(kind)
     });
     if learner_spec.as_ref().is_some_and(|s| !s.kind.is_neural()) {
         bail!("--learner expert: the learner is a trained model; the expert labels without it");
@@ -134,7 +134,9 @@ pub fn collect(args: CollectArgs) -> anyhow::Result<ExitCode> {
         // A collection without --resume makes the dataset anew.
         cfg.force = !args.resume;
         cfg.events.pinned = crate::scenario::events::read_scenarios(routes_path)?;
-        cfg.model = learner_spec.as_ref().and_then(|s| s.model_dir());
+        if let Some(s) = &learner_spec {
+            cfg = cfg.for_agent(s);
+        }
         let make_observer =
             |_: usize, spec: &crate::scenario::RouteSpec| -> Box<dyn TickObserver> {
                 let path = frames_dir.join(format!("{}.jsonl.gz", file_name(&spec.id)));

@@ -1,7 +1,7 @@
 //! What `run`, `eval` and `collect` share: the agent and episode flags, the traffic
 //! default, the batch config, the report of a finished route.
 
-use crate::agent::{AgentKind, AgentSpec};
+use crate::agent::{AgentKind, AgentSpec, HeadsUse};
 use crate::eval::batch::BatchConfig;
 use crate::net::Net;
 use crate::scenario::{Coords, RouteFile};
@@ -20,20 +20,40 @@ pub struct AgentArgs {
     /// The model directory of a neural agent (default: `models/<agent>`).
     #[arg(long)]
     pub model: Option<PathBuf>,
+    #[command(flatten)]
+    pub neural: NeuralArgs,
+}
+
+/// How a neural agent drives besides its model (`run`, `eval`, `regress`).
+#[derive(Debug, Args)]
+pub struct NeuralArgs {
     /// Neural agents without the creep controller (Transfuser 2022's: after 55 s
     /// at a standstill, 1.5 s at 4 m/s unless the LiDAR sees an obstacle just
     /// ahead); TAT.md's PID alone.
     #[arg(long)]
     pub no_creep: bool,
+    /// How a model with driving-state heads (`train --heads`) drives: `drive`, the
+    /// heads' speed on the waypoints' path; `gate`, the waypoints alone, the light
+    /// head only holding the creep back at a predicted red.
+    #[arg(long, value_enum, default_value_t = HeadsUse::Drive)]
+    pub heads: HeadsUse,
+}
+
+impl NeuralArgs {
+    /// The agent of `kind` with `model`, driving this way.
+    pub fn spec(&self, kind: AgentKind, model: Option<PathBuf>) -> AgentSpec {
+        AgentSpec {
+            kind,
+            model,
+            creep: !self.no_creep,
+            heads: self.heads,
+        }
+    }
 }
 
 impl AgentArgs {
     pub fn spec(&self) -> AgentSpec {
-        AgentSpec {
-            kind: self.agent,
-            model: self.model.clone(),
-            creep: !self.no_creep,
-        }
+        self.neural.spec(self.agent, self.model.clone())
     }
 }
 

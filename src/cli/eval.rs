@@ -50,11 +50,11 @@ pub struct EvalArgs {
 pub(crate) fn prepare(args: &EvalArgs) -> anyhow::Result<BatchConfig> {
     let (net_path, net, _) = super::routes::load(&args.routes, args.net.as_deref(), false)?;
     let routes = read_routes(&args.routes, &net, args.drive.carla_coords)?;
-    let mut cfg = batch_config(&args.drive, routes, net_path, &net, args.out.clone(), false);
+    let mut cfg = batch_config(&args.drive, routes, net_path, &net, args.out.clone(), false)
+        .for_agent(&args.agent.spec());
     cfg.jobs = args.jobs.max(1);
     cfg.resume = args.resume;
     cfg.force = args.force;
-    cfg.model = args.agent.spec().model_dir();
     cfg.only = args.only.clone();
     cfg.shard = args
         .shard

@@ -51,9 +51,12 @@ pub enum Stage {
     Tables,
 }
 
-/// One model's training, resolved from its command line.
+/// One model's training, resolved from its command line (for a row on another's
+/// weights, that one's).
 struct Plan<'a> {
     spec: &'a ModelSpec,
+    /// The model whose run it drives: itself, or the one its `weights` names.
+    trained: &'a ModelSpec,
     model: ModelConfig,
     train: TrainConfig,
 }
@@ -61,6 +64,11 @@ struct Plan<'a> {
 impl Plan<'_> {
     fn name(&self) -> &str {
         self.spec.name.get_ref()
+    }
+
+    /// The model whose training run it drives.
+    fn run(&self) -> &str {
+        self.trained.name.get_ref()
     }
 }
 
@@ -140,17 +148,21 @@ pub fn run(args: ExperimentArgs) -> anyhow::Result<ExitCode> {
     // runs: a bad flag in the last model is found now, not after hours of training.
     let mut plans = Vec::new();
     for m in &exp.spec.models {
-        let targs = parse_train(&exp, m)?;
+        let trained = exp
+            .model(exp.trained_as(m.name.get_ref()))
+            .expect("the file's weights were checked");
+        let targs = parse_train(&exp, trained)?;
         let (model, train) = super::train::resolve(&targs).with_context(|| {
             format!(
                 "{}: model {:?}: `{}`",
                 exp.path.display(),
-                m.name.get_ref(),
-                shell_line("tat-sumo", &exp.train_args(m))
+                trained.name.get_ref(),
+                shell_line("tat-sumo", &exp.train_args(trained))
             )
         })?;
         plans.push(Plan {
             spec: m,
+            trained,
             model,
             train,
         });
@@ -171,6 +183,10 @@ pub fn run(args: ExperimentArgs) -> anyhow::Result<ExitCode> {
     if stage(Stage::Train) {
         for p in plans.iter().filter(|p| selected(p.name())) {
             let name = p.name();
+            if p.run() != name {
+                println!("train {name}: trains nothing (it drives {}'s weights)", p.run());
+                continue;
+            }
             let state = run_state(&exp.run_dir(name), &exp.model_dir(name), &p.model, &p.train)?;
             let line = shell_line("tat-sumo", &exp.train_args(p.spec));
             match state {
@@ -215,7 +231,7 @@ pub fn run(args: ExperimentArgs) -> anyhow::Result<ExitCode> {
                     .find(|p| p.name() == name)
                     .expect("a plan per model");
                 let state =
-                    run_state(&exp.run_dir(name), &exp.model_dir(name), &p.model, &p.train)?;
+                    run_state(&exp.run_dir(p.run()), &exp.model_dir(name), &p.model, &p.train)?;
                 if !matches!(state, RunState::Done { .. }) {
                     println!("eval {ename} {name}: waiting for its training ({state})");
                     tally.waiting += e.seeds.len();

@@ -1,7 +1,7 @@
 //! `tat-sumo regress`: scenario files with expected outcomes; exit 1 on any failed
 //! expectation, JUnit XML for CI.
 
-use crate::agent::{AgentKind, AgentSpec};
+use crate::agent::AgentKind;
 use anyhow::Context;
 use clap::Args;
 use std::path::PathBuf;
@@ -18,11 +18,8 @@ pub struct RegressArgs {
     /// The model directory of a neural agent (default: `models/<agent>`).
     #[arg(long)]
     pub model: Option<PathBuf>,
-    /// Neural agents without the creep controller (Transfuser 2022's: after 55 s
-    /// at a standstill, 1.5 s at 4 m/s unless the LiDAR sees an obstacle just
-    /// ahead); TAT.md's PID alone.
-    #[arg(long)]
-    pub no_creep: bool,
+    #[command(flatten)]
+    pub neural: super::drive::NeuralArgs,
     /// Scenarios in parallel.
     #[arg(long, default_value_t = 1, value_parser = super::at_least_one)]
     pub jobs: usize,
@@ -49,11 +46,7 @@ pub fn regress(args: RegressArgs) -> anyhow::Result<ExitCode> {
     for s in &scenarios {
         s.prepare(&root)?;
     }
-    let make = crate::agent::factory(AgentSpec {
-        kind: args.agent,
-        model: args.model.clone(),
-        creep: !args.no_creep,
-    })?;
+    let make = crate::agent::factory(args.neural.spec(args.agent, args.model.clone()))?;
     let work =
         crate::provision::WorkDir::new("regress").context("creating a temporary directory")?;
     let queue =

@@ -69,10 +69,10 @@ pub fn run(args: RunArgs) -> anyhow::Result<ExitCode> {
         PathBuf::from("out").join(format!("run-{}-{route_id}", super::net::town_of(&net_path)))
     });
     let make = crate::agent::factory(args.agent.spec())?;
-    let mut cfg = batch_config(&args.drive, routes, net_path, &net, out.clone(), args.gui);
+    let mut cfg = batch_config(&args.drive, routes, net_path, &net, out.clone(), args.gui)
+        .for_agent(&args.agent.spec());
     cfg.only = vec![route_id];
     cfg.force = true;
-    cfg.model = args.agent.spec().model_dir();
     cfg.episode.progress_every_s = Some(10.0);
     cfg.events.pinned = crate::scenario::events::read_scenarios(&routes_path)?;
     eprintln!(

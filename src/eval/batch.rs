@@ -5,7 +5,7 @@
 //! Record `index` = the route's position in its file, so shards of one file and an
 //! unsharded run give the same indices and merge into the same results.
 
-use crate::agent::Agent;
+use crate::agent::{Agent, AgentSpec, HeadsUse};
 use crate::eval::provenance::{
     file_sha256, model_sha256, Provenance, ProvenanceError, TrafficRecord,
 };
@@ -68,6 +68,10 @@ pub struct BatchConfig {
     pub events: EventsConfig,
     /// The model directory of a neural agent (its digest goes into the provenance).
     pub model: Option<PathBuf>,
+    /// Whether a neural agent has the creep controller, and how it uses
+    /// driving-state heads (into the provenance; see [`Self::for_agent`]).
+    pub creep: bool,
+    pub heads: HeadsUse,
     /// Replace results already in `out_dir` (else they are an error unless resumed).
     pub force: bool,
 }
@@ -87,8 +91,18 @@ impl BatchConfig {
             only: Vec::new(),
             events: EventsConfig::default(),
             model: None,
+            creep: true,
+            heads: HeadsUse::default(),
             force: false,
         }
+    }
+
+    /// Its agent is the one `spec` builds: model folder, creep and heads.
+    pub fn for_agent(mut self, spec: &AgentSpec) -> Self {
+        self.model = spec.model_dir();
+        self.creep = spec.creep;
+        self.heads = spec.heads;
+        self
     }
 }
 
@@ -164,6 +178,8 @@ impl BatchConfig {
                 pedestrians: t.pedestrians,
             }),
             events_per_km: self.events.per_km,
+            creep: self.creep,
+            heads: self.heads,
         })
     }
 }

@@ -5,6 +5,7 @@
 //! and refuse to mix records of different runs; a folder with results is not
 //! overwritten without `--force`. `results.json` itself keeps the leaderboard's layout.
 
+use crate::agent::HeadsUse;
 use serde::{Deserialize, Serialize};
 use sha2::{Digest, Sha256};
 use std::path::Path;
@@ -45,6 +46,18 @@ pub struct Provenance {
     pub traffic: Option<TrafficRecord>,
     /// Scripted events per km on routes whose file pins none.
     pub events_per_km: f64,
+    /// Whether a neural agent had the creep controller (`--no-creep`: false).
+    /// Files from before the field read as true, as they were made.
+    #[serde(default = "creep_default")]
+    pub creep: bool,
+    /// How a model with driving-state heads drove (`--heads`); files from before
+    /// the field read as `drive`, as they were made.
+    #[serde(default)]
+    pub heads: HeadsUse,
+}
+
+fn creep_default() -> bool {
+    true
 }
 
 /// What keeps a folder's records from being used.
@@ -146,6 +159,12 @@ impl Provenance {
             self.events_per_km.to_string(),
             other.events_per_km.to_string(),
         );
+        cmp("creep", self.creep.to_string(), other.creep.to_string());
+        cmp(
+            "heads",
+            format!("{:?}", self.heads),
+            format!("{:?}", other.heads),
+        );
         // Same digests, other paths: the same inputs, moved — not a difference.
         out.retain(|d| {
             !(d.starts_with("route file") && self.routes_sha256 == other.routes_sha256
@@ -234,6 +253,8 @@ mod tests {
                 pedestrians: 59,
             }),
             events_per_km: 4.0,
+            creep: true,
+            heads: HeadsUse::Drive,
         }
     }
 
@@ -258,5 +279,32 @@ mod tests {
             a.check_same(dir.path(), None),
             Err(ProvenanceError::Unknown { .. })
         ));
+        // How the agent drove is part of it.
+        let mut c = a.clone();
+        c.creep = false;
+        c.heads = HeadsUse::Gate;
+        let d = a.differences(&c);
+        assert_eq!(
+            d,
+            ["creep: false there, true here", "heads: Gate there, Drive here"]
+        );
+    }
+
+    /// A provenance.json written before `creep` and `heads` existed reads as what
+    /// made it (the creep on, the heads driving), so such folders still resume.
+    #[test]
+    fn files_from_before_the_driving_fields_read_as_their_defaults() {
+        let mut v = serde_json::to_value(sample()).unwrap();
+        let o = v.as_object_mut().unwrap();
+        o.remove("creep");
+        o.remove("heads");
+        let old: Provenance = serde_json::from_value(v).unwrap();
+        assert_eq!(old, sample());
+        let json = serde_json::to_value(Provenance {
+            heads: HeadsUse::Gate,
+            ..sample()
+        })
+        .unwrap();
+        assert_eq!(json["heads"], "gate");
     }
 }

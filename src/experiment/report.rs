@@ -368,7 +368,7 @@ impl Report {
             claims.push(result);
         }
         let mut runs = Vec::new();
-        for m in &exp.spec.models {
+        for m in exp.spec.models.iter().filter(|m| m.weights.is_none()) {
             let (done, rows) = crate::train::finished_epochs(&exp.run_dir(m.name.get_ref()))?;
             runs.push(RunSummary {
                 model: m.name.get_ref().clone(),
@@ -562,14 +562,17 @@ impl Report {
                 ),
                 _ => "—".into(),
             });
-            cells.push(
-                self.runs
+            cells.push(match &spec.weights {
+                // A row on another's weights costs no training of its own.
+                Some(w) => format!("0 ({}'s weights)", w.get_ref()),
+                None => self
+                    .runs
                     .iter()
                     .find(|r| r.model == *m.get_ref())
                     .map_or("—".into(), |r| {
                         format!("{:.2} ({}/{})", r.seconds / 3600.0, r.epochs_done, r.epochs)
                     }),
-            );
+            });
             row(s, &cells);
         }
     }
@@ -650,7 +653,7 @@ impl Report {
             exp.spec.root.display()
         );
         s.push_str("```sh\n");
-        for m in &exp.spec.models {
+        for m in exp.spec.models.iter().filter(|m| m.weights.is_none()) {
             s.push_str(&shell_line("tat-sumo", &exp.train_args(m)));
             s.push('\n');
         }
@@ -843,6 +846,8 @@ mod tests {
             seed,
             traffic: None,
             events_per_km: 0.0,
+            creep: true,
+            heads: crate::agent::HeadsUse::Drive,
         }
         .write(dir)
         .unwrap();

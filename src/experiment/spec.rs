@@ -112,7 +112,8 @@ impl Default for Bootstrap {
     }
 }
 
-/// One model: a row of the tables, trained by one `train` command.
+/// One model: a row of the tables, trained by one `train` command — or driving the
+/// weights another row trained in another way (`weights`, `eval`).
 #[derive(Clone, Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ModelSpec {
@@ -124,6 +125,14 @@ pub struct ModelSpec {
     /// `--activation`, `--config FILE`, ...); the budget's flags are added to them.
     #[serde(default)]
     pub train: Vec<String>,
+    /// Another model of the file whose trained weights this row drives; it trains
+    /// nothing itself (no `train` flags), its `eval` flags make the difference.
+    #[serde(default)]
+    pub weights: Option<Spanned<String>>,
+    /// `eval` flags of this row alone (`--heads gate`, `--no-creep`), after the
+    /// evaluation's.
+    #[serde(default)]
+    pub eval: Vec<String>,
     /// The paper's numbers, by evaluation name.
     #[serde(default)]
     pub paper: BTreeMap<String, PaperNumbers>,
@@ -484,6 +493,26 @@ impl Experiment {
                 ))
             }
         };
+        for m in &s.models {
+            let Some(w) = &m.weights else { continue };
+            model_ref(w, "[[models]]", "weights")?;
+            let trains = self.model(w.get_ref()).is_some_and(|t| t.weights.is_none());
+            if !trains || !m.train.is_empty() {
+                return Err(at(
+                    w.span(),
+                    "[[models]]",
+                    "weights",
+                    Problem::Invalid {
+                        expected: "a model that trains, and no `train` flags beside it".into(),
+                        found: format!(
+                            "weights = {:?}{}",
+                            w.get_ref(),
+                            if m.train.is_empty() { "" } else { " with train flags" }
+                        ),
+                    },
+                ));
+            }
+        }
         let mut evaluated: BTreeMap<&str, BTreeSet<&str>> = BTreeMap::new();
         for e in &s.evaluations {
             let el = "[[evaluations]]";
@@ -679,9 +708,17 @@ impl Experiment {
         self.out_dir().join(RUNS_DIR).join(model)
     }
 
-    /// The model folder its evaluations load.
+    /// The model whose training run a model drives: the one its `weights` names, or
+    /// itself.
+    pub fn trained_as<'a>(&'a self, model: &'a str) -> &'a str {
+        self.model(model)
+            .and_then(|m| m.weights.as_ref())
+            .map_or(model, |w| w.get_ref().as_str())
+    }
+
+    /// The model folder its evaluations load (that of the run it drives).
     pub fn model_dir(&self, model: &str) -> PathBuf {
-        let run = self.run_dir(model);
+        let run = self.run_dir(self.trained_as(model));
         match self.spec.budget.checkpoint {
             CheckpointChoice::Best => run.join("best"),
             CheckpointChoice::Last => run,
@@ -752,6 +789,9 @@ impl Experiment {
         a.push("--out".into());
         a.push(p(self.eval_dir(e.name.get_ref(), model, seed)));
         a.extend(e.flags.iter().map(OsString::from));
+        if let Some(m) = self.model(model) {
+            a.extend(m.eval.iter().map(OsString::from));
+        }
         a
     }
 }
@@ -921,6 +961,37 @@ evaluation = "short"
             shell_line("t", &["a b".into(), "it's".into(), "x=1".into()]),
             "t 'a b' 'it'\\''s' x=1"
         );
+    }
+
+    /// A row that drives another row's weights another way: no training of its own,
+    /// that run's model folder, its own eval flags and results folder.
+    #[test]
+    fn a_row_on_another_rows_weights() {
+        let text = SMALL.replace(
+            "[[evaluations]]",
+            "[[models]]\nname = \"a-gate\"\nrow = \"A, gated\"\nweights = \"a\"\neval = [\"--heads\", \"gate\"]\n[[evaluations]]",
+        );
+        let exp = read(&text).unwrap();
+        assert_eq!(exp.trained_as("a-gate"), "a");
+        assert_eq!(exp.trained_as("b"), "b");
+        assert_eq!(exp.model_dir("a-gate"), exp.model_dir("a"));
+        let e = exp.evaluation("short").unwrap();
+        assert_eq!(
+            shell_line("tat-sumo", &exp.eval_args(e, "a-gate", "tat-ct", 0)),
+            "tat-sumo eval --routes routes/r.xml --seed 0 --jobs 1 --agent tat-ct --model \
+             out/x/runs/a/best --out out/x/evals/short/a-gate/seed-0 --heads gate"
+        );
+        let e = read(&text.replace("weights = \"a\"", "weights = \"c\"")).unwrap_err();
+        assert!(e.contains("attribute \"weights\": names unknown model \"c\""), "{e}");
+        let e = read(&text.replace(
+            "weights = \"a\"",
+            "weights = \"a\"\ntrain = [\"--heads\"]",
+        ))
+        .unwrap_err();
+        assert!(e.contains("no `train` flags beside it"), "{e}");
+        let chained = text.replace("[[evaluations]]", "[[models]]\nname = \"g2\"\nrow = \"G2\"\nweights = \"a-gate\"\n[[evaluations]]");
+        let e = read(&chained).unwrap_err();
+        assert!(e.contains("expected a model that trains"), "{e}");
     }
 
     #[test]

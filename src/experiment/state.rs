@@ -267,6 +267,8 @@ mod tests {
             seed: 1,
             traffic: None,
             events_per_km: 0.0,
+            creep: true,
+            heads: crate::agent::HeadsUse::Drive,
         };
         assert_eq!(eval_state(dir, &prov, 2).unwrap(), EvalState::Missing);
         let mut results = Results::new(2);
