@@ -202,7 +202,15 @@ impl DrivingState {
 /// How a model with driving-state heads drives (`--heads`; models without heads
 /// ignore it).
 #[derive(
-    Clone, Copy, Debug, Default, PartialEq, Eq, clap::ValueEnum, serde::Serialize, serde::Deserialize,
+    Clone,
+    Copy,
+    Debug,
+    Default,
+    PartialEq,
+    Eq,
+    clap::ValueEnum,
+    serde::Serialize,
+    serde::Deserialize,
 )]
 #[serde(rename_all = "kebab-case")]
 pub enum HeadsUse {
@@ -660,10 +668,19 @@ mod tests {
             assert_eq!(heads.driver(None, never), Driver::Waypoints);
             assert_eq!(heads.driver(None, due), Driver::Creep);
         }
-        assert_eq!(HeadsUse::Drive.driver(Some(&red), due), Driver::HeadsSpeed(0.0));
-        assert_eq!(HeadsUse::Drive.driver(Some(&green), never), Driver::HeadsSpeed(4.0));
+        assert_eq!(
+            HeadsUse::Drive.driver(Some(&red), due),
+            Driver::HeadsSpeed(0.0)
+        );
+        assert_eq!(
+            HeadsUse::Drive.driver(Some(&green), never),
+            Driver::HeadsSpeed(4.0)
+        );
         assert_eq!(HeadsUse::Gate.driver(Some(&red), due), Driver::Waypoints);
-        assert_eq!(HeadsUse::Gate.driver(Some(&green), never), Driver::Waypoints);
+        assert_eq!(
+            HeadsUse::Gate.driver(Some(&green), never),
+            Driver::Waypoints
+        );
         // A light head alone (no speed head): a red stops the driving heads.
         let light_only = DrivingState {
             speed: None,

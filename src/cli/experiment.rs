@@ -38,6 +38,11 @@ pub struct ExperimentArgs {
     /// depend on it).
     #[arg(long, value_parser = super::at_least_one)]
     pub jobs: Option<usize>,
+    /// Only these seeds of every evaluation (comma-separated): interim tables of the
+    /// seeds done so far, written as `tables-seeds-0-1.md` beside the full ones
+    /// (the report's copy is left alone), or those seeds' evaluations alone.
+    #[arg(long, value_delimiter = ',')]
+    pub seeds: Vec<u64>,
 }
 
 /// A stage of an experiment.
@@ -119,7 +124,11 @@ fn parse_eval(argv: &[OsString], exp: &Experiment, what: &str) -> anyhow::Result
 }
 
 pub fn run(args: ExperimentArgs) -> anyhow::Result<ExitCode> {
-    let exp = Experiment::read(&args.file)?;
+    let mut exp = Experiment::read(&args.file)?;
+    if !args.seeds.is_empty() {
+        exp.only_seeds(&args.seeds)
+            .map_err(|e| anyhow::anyhow!("{}: {e}", args.file.display()))?;
+    }
     // Every command runs from the file's root, so the command lines it prints (and
     // the paths in models' flags) are the ones that run. The project root (towns,
     // shipped models) is pinned first: it may have been found from the old folder.
@@ -184,7 +193,10 @@ pub fn run(args: ExperimentArgs) -> anyhow::Result<ExitCode> {
         for p in plans.iter().filter(|p| selected(p.name())) {
             let name = p.name();
             if p.run() != name {
-                println!("train {name}: trains nothing (it drives {}'s weights)", p.run());
+                println!(
+                    "train {name}: trains nothing (it drives {}'s weights)",
+                    p.run()
+                );
                 continue;
             }
             let state = run_state(&exp.run_dir(name), &exp.model_dir(name), &p.model, &p.train)?;
@@ -230,8 +242,12 @@ pub fn run(args: ExperimentArgs) -> anyhow::Result<ExitCode> {
                     .iter()
                     .find(|p| p.name() == name)
                     .expect("a plan per model");
-                let state =
-                    run_state(&exp.run_dir(p.run()), &exp.model_dir(name), &p.model, &p.train)?;
+                let state = run_state(
+                    &exp.run_dir(p.run()),
+                    &exp.model_dir(name),
+                    &p.model,
+                    &p.train,
+                )?;
                 if !matches!(state, RunState::Done { .. }) {
                     println!("eval {ename} {name}: waiting for its training ({state})");
                     tally.waiting += e.seeds.len();
@@ -280,9 +296,16 @@ pub fn run(args: ExperimentArgs) -> anyhow::Result<ExitCode> {
         let out = exp.out_dir();
         std::fs::create_dir_all(&out).with_context(|| format!("creating {}", out.display()))?;
         let md = report.to_markdown(&exp, &agents);
-        write_atomic(&out.join("tables.json"), &report.to_json())?;
-        write_atomic(&out.join("tables.md"), &md)?;
-        if let Some(copy) = &exp.spec.report.markdown {
+        let name = exp.tables_name();
+        write_atomic(&out.join(format!("{name}.json")), &report.to_json())?;
+        write_atomic(&out.join(format!("{name}.md")), &md)?;
+        if let Some(copy) = exp
+            .spec
+            .report
+            .markdown
+            .as_ref()
+            .filter(|_| exp.interim_seeds.is_none())
+        {
             let copy = exp.resolve(copy);
             if let Some(dir) = copy.parent().filter(|d| !d.as_os_str().is_empty()) {
                 std::fs::create_dir_all(dir)
@@ -290,7 +313,7 @@ pub fn run(args: ExperimentArgs) -> anyhow::Result<ExitCode> {
             }
             write_atomic(&copy, &md)?;
         }
-        tables = Some(out.join("tables.md"));
+        tables = Some(out.join(format!("{name}.md")));
     }
 
     let verb = if args.dry_run { "to do" } else { "done now" };

@@ -286,7 +286,10 @@ mod tests {
         let d = a.differences(&c);
         assert_eq!(
             d,
-            ["creep: false there, true here", "heads: Gate there, Drive here"]
+            [
+                "creep: false there, true here",
+                "heads: Gate there, Drive here"
+            ]
         );
     }
 

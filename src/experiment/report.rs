@@ -416,6 +416,13 @@ impl Report {
             exp.file_from_root.display(),
             exp.spec.root.display()
         );
+        if let Some(seeds) = &exp.interim_seeds {
+            let _ = writeln!(
+                s,
+                "**Interim**: seeds {seeds:?} only (`--seeds`); the file's other seeds are \
+                 left out of every cell and claim.\n"
+            );
+        }
         if !exp.spec.notes.trim().is_empty() {
             let _ = writeln!(s, "{}\n", exp.spec.notes.trim());
         }
@@ -854,7 +861,11 @@ mod tests {
     }
 
     fn experiment(out: &Path) -> Experiment {
-        let text = format!(
+        Experiment::parse(&experiment_text(out), &out.join("x.toml")).unwrap()
+    }
+
+    fn experiment_text(out: &Path) -> String {
+        format!(
             r#"
 out = "{}"
 [budget]
@@ -916,8 +927,7 @@ metric = "rc"
 evaluation = "e"
 "#,
             out.display()
-        );
-        Experiment::parse(&text, &out.join("x.toml")).unwrap()
+        )
     }
 
     #[test]
@@ -1034,6 +1044,52 @@ evaluation = "e"
             md.contains("--out evals/e/b/seed-1") || md.contains("evals/e/b/seed-1"),
             "{md}"
         );
+    }
+
+    /// Interim tables: the claims paired on the seeds asked for alone, said so at the
+    /// top; a row on another's weights shows no training of its own.
+    #[test]
+    fn interim_seeds_and_a_row_on_anothers_weights() {
+        let tmp = tempfile::tempdir().unwrap();
+        let text = experiment_text(tmp.path())
+            .replace(
+                "[[evaluations]]",
+                "[[models]]\nname = \"a2\"\nrow = \"Model A, other use\"\nweights = \"a\"\neval = [\"--no-creep\"]\n[[evaluations]]",
+            )
+            .replace("models = [\"a\", \"c\"]", "models = [\"a\", \"a2\", \"c\"]");
+        let mut exp = Experiment::parse(&text, &tmp.path().join("x.toml")).unwrap();
+        for m in ["a", "b", "a2"] {
+            let shift = if m == "b" { 10.0 } else { 0.0 };
+            let recs: Vec<_> = (0..3)
+                .map(|i| record(i, &i.to_string(), 50.0 - shift, 100.0, 0))
+                .collect();
+            write(&exp.eval_dir("e", m, 0), 0, recs, 3, "ab");
+        }
+        // Seed 1 not driven yet: the full tables have no claim, the interim ones do.
+        let full = Report::compute(&exp).unwrap();
+        assert_eq!(full.claims[0].verdict, None);
+        assert_eq!(exp.tables_name(), "tables");
+        exp.only_seeds(&[0]).unwrap();
+        assert_eq!(exp.tables_name(), "tables-seeds-0");
+        let report = Report::compute(&exp).unwrap();
+        assert_eq!(report.claims[0].pairs, 3);
+        assert_eq!(report.claims[0].verdict, Some(Verdict::Holds));
+        assert!(
+            report.runs.iter().all(|r| r.model != "a2"),
+            "a2 trains nothing"
+        );
+        let md = report.to_markdown(&exp, &BTreeMap::new());
+        assert!(md.contains("**Interim**: seeds [0] only"), "{md}");
+        assert!(md.contains("| Model A, other use | 50.00"), "{md}");
+        assert!(md.contains("| 0 (a's weights) |"), "{md}");
+        let line = format!(
+            "--model {} --out {} --no-creep",
+            exp.model_dir("a").display(),
+            exp.eval_dir("e", "a2", 0).display()
+        );
+        assert!(md.contains(&line), "{line} in {md}");
+        let e = exp.only_seeds(&[7]).unwrap_err();
+        assert!(e.contains("evaluation \"e\" drives none of them"), "{e}");
     }
 
     #[test]

@@ -372,6 +372,9 @@ pub struct Experiment {
     /// under `root`, else absolute.
     pub file_from_root: PathBuf,
     pub spec: ExperimentFile,
+    /// Set by [`Self::only_seeds`]: the seeds every evaluation was cut down to, for
+    /// interim tables while the rest still run.
+    pub interim_seeds: Option<Vec<u64>>,
 }
 
 /// What a checked experiment's tables need to know of a model beyond its spec.
@@ -408,6 +411,7 @@ impl Experiment {
             root,
             file_from_root,
             spec,
+            interim_seeds: None,
         };
         exp.check(text)?;
         Ok(exp)
@@ -507,7 +511,11 @@ impl Experiment {
                         found: format!(
                             "weights = {:?}{}",
                             w.get_ref(),
-                            if m.train.is_empty() { "" } else { " with train flags" }
+                            if m.train.is_empty() {
+                                ""
+                            } else {
+                                " with train flags"
+                            }
                         ),
                     },
                 ));
@@ -669,6 +677,35 @@ impl Experiment {
             }
         }
         Ok(())
+    }
+
+    /// Every evaluation cut down to those of its seeds that are in `seeds` (interim
+    /// tables: the paired comparisons on the seeds done so far). An evaluation left
+    /// with none is an error naming it.
+    pub fn only_seeds(&mut self, seeds: &[u64]) -> Result<(), String> {
+        for e in &mut self.spec.evaluations {
+            e.seeds.retain(|s| seeds.contains(s));
+            if e.seeds.is_empty() {
+                return Err(format!(
+                    "--seeds {seeds:?}: evaluation {:?} drives none of them",
+                    e.name.get_ref()
+                ));
+            }
+        }
+        self.interim_seeds = Some(seeds.to_vec());
+        Ok(())
+    }
+
+    /// The name tables are written under: `tables`, or `tables-seeds-0-1` for interim
+    /// ones.
+    pub fn tables_name(&self) -> String {
+        match &self.interim_seeds {
+            None => "tables".into(),
+            Some(s) => {
+                let s: Vec<String> = s.iter().map(u64::to_string).collect();
+                format!("tables-seeds-{}", s.join("-"))
+            }
+        }
     }
 
     /// A path of the file, as seen from `root` (where the commands run).
@@ -982,14 +1019,17 @@ evaluation = "short"
              out/x/runs/a/best --out out/x/evals/short/a-gate/seed-0 --heads gate"
         );
         let e = read(&text.replace("weights = \"a\"", "weights = \"c\"")).unwrap_err();
-        assert!(e.contains("attribute \"weights\": names unknown model \"c\""), "{e}");
-        let e = read(&text.replace(
-            "weights = \"a\"",
-            "weights = \"a\"\ntrain = [\"--heads\"]",
-        ))
-        .unwrap_err();
+        assert!(
+            e.contains("attribute \"weights\": names unknown model \"c\""),
+            "{e}"
+        );
+        let e = read(&text.replace("weights = \"a\"", "weights = \"a\"\ntrain = [\"--heads\"]"))
+            .unwrap_err();
         assert!(e.contains("no `train` flags beside it"), "{e}");
-        let chained = text.replace("[[evaluations]]", "[[models]]\nname = \"g2\"\nrow = \"G2\"\nweights = \"a-gate\"\n[[evaluations]]");
+        let chained = text.replace(
+            "[[evaluations]]",
+            "[[models]]\nname = \"g2\"\nrow = \"G2\"\nweights = \"a-gate\"\n[[evaluations]]",
+        );
         let e = read(&chained).unwrap_err();
         assert!(e.contains("expected a model that trains"), "{e}");
     }
