@@ -125,6 +125,10 @@ pub struct ModelSpec {
     /// `--activation`, `--config FILE`, ...); the budget's flags are added to them.
     #[serde(default)]
     pub train: Vec<String>,
+    /// Datasets this row trains on besides the budget's (DAgger's on-policy frames):
+    /// the same number of samples an epoch, drawn from more frames.
+    #[serde(default)]
+    pub data: Vec<PathBuf>,
     /// Another model of the file whose trained weights this row drives; it trains
     /// nothing itself (no `train` flags), its `eval` flags make the difference.
     #[serde(default)]
@@ -501,20 +505,21 @@ impl Experiment {
             let Some(w) = &m.weights else { continue };
             model_ref(w, "[[models]]", "weights")?;
             let trains = self.model(w.get_ref()).is_some_and(|t| t.weights.is_none());
-            if !trains || !m.train.is_empty() {
+            if !trains || !m.train.is_empty() || !m.data.is_empty() {
                 return Err(at(
                     w.span(),
                     "[[models]]",
                     "weights",
                     Problem::Invalid {
-                        expected: "a model that trains, and no `train` flags beside it".into(),
+                        expected: "a model that trains, and no `train` flags or `data` beside it"
+                            .into(),
                         found: format!(
                             "weights = {:?}{}",
                             w.get_ref(),
-                            if m.train.is_empty() {
-                                ""
+                            if trains {
+                                " with train flags or data"
                             } else {
-                                " with train flags"
+                                ""
                             }
                         ),
                     },
@@ -779,7 +784,7 @@ impl Experiment {
         let mut a: Vec<OsString> = vec!["train".into()];
         a.extend(m.train.iter().map(OsString::from));
         a.push("--data".into());
-        a.extend(b.data.iter().map(|d| p(self.resolve(d))));
+        a.extend(b.data.iter().chain(&m.data).map(|d| p(self.resolve(d))));
         a.push("--out".into());
         a.push(p(self.run_dir(m.name.get_ref())));
         let mut flag = |name: &str, value: String| {
@@ -1018,6 +1023,14 @@ evaluation = "short"
             "tat-sumo eval --routes routes/r.xml --seed 0 --jobs 1 --agent tat-ct --model \
              out/x/runs/a/best --out out/x/evals/short/a-gate/seed-0 --heads gate"
         );
+        // A row with more data: the budget's, then its own.
+        let more = read(&SMALL.replace(
+            "train = [\"--decoder\", \"tat-ct\"]",
+            "train = [\"--decoder\", \"tat-ct\"]\ndata = [\"data/dagger\"]",
+        ))
+        .unwrap();
+        let line = shell_line("tat-sumo", &more.train_args(more.model("a").unwrap()));
+        assert!(line.contains("--data data/a data/dagger --out"), "{line}");
         let e = read(&text.replace("weights = \"a\"", "weights = \"c\"")).unwrap_err();
         assert!(
             e.contains("attribute \"weights\": names unknown model \"c\""),
@@ -1025,7 +1038,7 @@ evaluation = "short"
         );
         let e = read(&text.replace("weights = \"a\"", "weights = \"a\"\ntrain = [\"--heads\"]"))
             .unwrap_err();
-        assert!(e.contains("no `train` flags beside it"), "{e}");
+        assert!(e.contains("no `train` flags or `data` beside it"), "{e}");
         let chained = text.replace(
             "[[evaluations]]",
             "[[models]]\nname = \"g2\"\nrow = \"G2\"\nweights = \"a-gate\"\n[[evaluations]]",
