@@ -10,7 +10,7 @@
 //!
 //! | floor | modules |
 //! | --- | --- |
-//! | 0 | [`units`], [`provision`], [`file_error`], [`xml`], [`numeric`] |
+//! | 0 | [`units`], [`provision`], [`file_error`], [`xml`], [`numeric`], [`dir_lock`] |
 //! | 1 | [`geom`] |
 //! | 2 | [`world`] |
 //! | 3 | [`traci`], [`net`] |
@@ -27,7 +27,7 @@
 //!   [`file_error`]: the one error type of every file reader (file:line:col, element,
 //!   attribute, what was expected); [`xml`]: the one XML writer (quick-xml, the
 //!   project's layout); [`numeric`]: FNV-1a, SplitMix64, Box–Muller and the median,
-//!   once for every user.
+//!   once for every user; [`dir_lock`]: one writing process per output folder.
 //! - [`geom`]: poses, polylines, polygons and frame conversions.
 //! - [`world`]: one tick's snapshot (ego, actors as boxes, light states) and SUMO's
 //!   link states.
@@ -76,6 +76,7 @@ pub mod bench;
 pub mod cli;
 pub mod control;
 pub mod dataset;
+pub mod dir_lock;
 pub mod draw;
 pub mod eval;
 pub mod experiment;

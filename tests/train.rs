@@ -24,18 +24,26 @@ fn ok(c: &mut Command) -> String {
 }
 
 fn one_route(dir: &Path) -> std::path::PathBuf {
+    routes_from_40(dir, 1)
+}
+
+/// A route file of town02 short's routes 40, 41, ... (`n` of them), in `dir`.
+fn routes_from_40(dir: &Path, n: usize) -> std::path::PathBuf {
     let text = std::fs::read_to_string(root().join("routes/town02_short.xml")).unwrap();
-    let first = text
+    let routes: Vec<&str> = text
         .split("<route ")
-        .nth(40)
-        .unwrap()
-        .split("</route>")
-        .next()
-        .unwrap();
-    let path = dir.join("one.xml");
+        .skip(40)
+        .take(n)
+        .map(|r| r.split("</route>").next().unwrap())
+        .collect();
+    let path = dir.join(format!("from-40-{n}.xml"));
+    let body: String = routes
+        .iter()
+        .map(|r| format!("  <route {r}</route>\n"))
+        .collect();
     std::fs::write(
         &path,
-        format!("<?xml version=\"1.0\"?>\n<routes>\n  <route {first}</route>\n</routes>\n"),
+        format!("<?xml version=\"1.0\"?>\n<routes>\n{body}</routes>\n"),
     )
     .unwrap();
     path
@@ -199,17 +207,26 @@ fn train_resume_and_drive_with_the_model() {
     assert!(err.contains("no expert labels"), "{err}");
 
     // DAgger: the trained model drives with the expert beside it; the frames carry
-    // the expert's plan and labels, the index says so, and they train.
+    // the expert's plan and labels, the index says so, and they train. `--first 1`:
+    // the first route of the file only.
     let dagger = tmp.path().join("dagger");
     ok(tat_sumo()
-        .args(["collect", "--no-traffic", "--events-per-km", "0"])
+        .args([
+            "collect",
+            "--no-traffic",
+            "--events-per-km",
+            "0",
+            "--first",
+            "1",
+        ])
         .args(["--learner", "tat-ct", "--model"])
         .arg(&model)
         .arg("--out")
         .arg(&dagger)
         .arg("--routes")
-        .arg(one_route(tmp.path())));
+        .arg(routes_from_40(tmp.path(), 2)));
     let ds = tat_sumo::dataset::Dataset::open(&dagger).unwrap();
+    assert_eq!(ds.index.routes.len(), 1, "--first 1");
     assert_eq!(ds.index.driver, "dagger-tat-ct");
     assert_eq!(
         ds.index.waypoint_targets,

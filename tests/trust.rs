@@ -143,6 +143,14 @@ fn results_of_different_runs_are_never_mixed_or_overwritten() {
     let before = std::fs::read(a.join("results.json")).unwrap();
 
     refused(eval_route(&a, "0", "expert", &[]), "pass --resume");
+    // A folder another process is writing is refused before anything is driven.
+    {
+        let _held = tat_sumo::dir_lock::DirLock::acquire(&a).unwrap();
+        refused(
+            eval_route(&a, "0", "expert", &["--resume"]),
+            "another tat-sumo process is writing this folder",
+        );
+    }
     refused(
         eval_route(&a, "0", "expert", &["--resume", "--seed", "5"]),
         "seed: 0 there, 5 here",

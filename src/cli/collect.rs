@@ -41,6 +41,10 @@ pub struct CollectArgs {
     /// The learner's model directory (default: `models/<learner>`).
     #[arg(long, requires = "learner")]
     pub model: Option<PathBuf>,
+    /// Only the first N routes of each file (a learner drives slower than the expert:
+    /// DAgger's rounds on part of the routes).
+    #[arg(long, value_parser = super::at_least_one)]
+    pub first: Option<usize>,
     #[command(flatten)]
     pub drive: DriveArgs,
 }
@@ -114,7 +118,8 @@ pub fn collect(args: CollectArgs) -> anyhow::Result<ExitCode> {
         eprintln!(
             "collecting {} ({} routes on {town}) ...",
             routes_path.display(),
-            routes.routes.len()
+            args.first
+                .map_or(routes.routes.len(), |n| n.min(routes.routes.len()))
         );
         let sensing = Arc::new(Sensing::new(&net, &scene_cfg, rig.clone()));
         let frames_dir = args.out.join("frames").join(&stem);
@@ -128,6 +133,9 @@ pub fn collect(args: CollectArgs) -> anyhow::Result<ExitCode> {
         );
         cfg.jobs = args.jobs.max(1);
         cfg.resume = args.resume;
+        if let Some(n) = args.first {
+            cfg.only = routes.routes.iter().take(n).map(|r| r.id.clone()).collect();
+        }
         if args.resume {
             forget_routes_without_frames(&cfg.out_dir, &routes, &frames_dir)?;
         }

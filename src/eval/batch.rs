@@ -142,6 +142,8 @@ pub enum BatchError {
     NoRoutes(Vec<String>),
     #[error(transparent)]
     Provenance(#[from] ProvenanceError),
+    #[error(transparent)]
+    Lock(#[from] crate::dir_lock::LockError),
     #[error("route {route} (index {index}) has a record in both {a} and {b}: shards of one run never overlap")]
     Overlap {
         index: usize,
@@ -254,6 +256,8 @@ pub fn run_batch_observed(
         path: cfg.out_dir.display().to_string(),
         source,
     })?;
+    // Held to the end: two batches on one folder would each rewrite the other's records.
+    let _lock = crate::dir_lock::DirLock::acquire(&cfg.out_dir)?;
     let results_path = cfg.out_dir.join("results.json");
     let provenance = cfg.provenance(probe.name())?;
     let mut results = if results_path.exists() && !cfg.force {
@@ -408,6 +412,7 @@ pub fn merge_runs(dirs: &[PathBuf], out: &Path, force: bool) -> Result<Results, 
         path: out.display().to_string(),
         source,
     })?;
+    let _lock = crate::dir_lock::DirLock::acquire(out)?;
     write_outputs(&merged, &provenance, out)?;
     Ok(merged)
 }

@@ -162,6 +162,8 @@ pub enum TrainError {
     },
     #[error("{0}")]
     Bad(String),
+    #[error(transparent)]
+    Lock(#[from] crate::dir_lock::LockError),
 }
 
 fn io(path: &Path) -> impl FnOnce(std::io::Error) -> TrainError + '_ {
@@ -373,6 +375,8 @@ pub fn train(
         ));
     }
     std::fs::create_dir_all(out).map_err(io(out))?;
+    // Held to the end: a second run on this folder would interleave checkpoints.
+    let _lock = crate::dir_lock::DirLock::acquire(out)?;
     let train_set = SampleSet::open(data, Split::Train, &cfg.samples)?;
     let val_set = SampleSet::open(data, Split::Validation, &cfg.samples)?;
     if train_set.is_empty() {
