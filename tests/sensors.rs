@@ -16,7 +16,7 @@ use tat_sumo::geom::{Point2, Pose2};
 use tat_sumo::net::Net;
 use tat_sumo::sensors::lidar::{self, LidarPoint};
 use tat_sumo::sensors::scene::LAMP_Z_OFFSETS;
-use tat_sumo::sensors::scene::{Lamp, LAMP_SIZE_M};
+use tat_sumo::sensors::scene::{Lamp, SignalHeads, LAMP_SIZE_M};
 use tat_sumo::sensors::Sensors;
 use tat_sumo::sensors::{
     camera, observe, Bev, CameraFrame, Class, PointCloud, Scene, SceneConfig, SensorRig, Sweep,
@@ -809,6 +809,41 @@ fn a_red_light_renders_red_and_turns_green_with_the_state() {
     }
     // The heads themselves are in the semantic image whatever the state.
     assert!(count_class(&unknown, Class::SignalHead) > 20);
+}
+
+/// Standing at the stop line, the near-side head hangs overhead, out of the camera's
+/// view; the far-side one (`SignalHeads::NearAndFar`) beyond the junction is in it and
+/// shows the same link's state. Far from the line both heads are in view.
+#[test]
+fn at_the_stop_line_only_a_far_side_head_is_in_view() {
+    let net = tiny_net();
+    let near = Scene::build(&net, &SceneConfig::default());
+    let both = Scene::build(
+        &net,
+        &SceneConfig {
+            signal_heads: SignalHeads::NearAndFar,
+            ..SceneConfig::default()
+        },
+    );
+    assert_eq!(both.heads.len(), 2 * near.heads.len());
+    let red = Lamp::Red.color();
+    let shot = |scene: &Scene, x: f64, state: &str| {
+        let mut w = world(Pose2::new(x, -4.8, 0.0), vec![]);
+        w.lights.insert("J".into(), state.into());
+        pixels_of(&render(scene, &w), red).len()
+    };
+    // Ego on WJ_0, its front 0.5 m before the stop line at x = 92.
+    let at_line = 92.0 - 0.5 - 4.5 / 2.0;
+    assert_eq!(shot(&near, at_line, "rr"), 0, "the near head is overhead");
+    assert!(shot(&both, at_line, "rr") > 0, "the far head is in view");
+    assert_eq!(shot(&both, at_line, "GG"), 0, "and shows the light's state");
+    // 12 m back, the near heads are in view too: more red than with them alone.
+    assert!(shot(&both, 80.0, "rr") > shot(&near, 80.0, "rr"));
+    // Each far head faces back towards its approach (west, where the ego comes from).
+    for h in &both.heads[near.heads.len()..] {
+        let yaw = both.solids[h.solid].yaw;
+        assert!(yaw.cos() < 0.0, "far head yaw {yaw}");
+    }
 }
 
 #[test]

@@ -1,5 +1,6 @@
 //! `tat-sumo dataset`: re-create a logged frame's sensors (`render`, `verify`), count
-//! a dataset (`stats`).
+//! a dataset (`stats`), check that its camera shows the lights the expert stops for
+//! (`lights`).
 
 use crate::dataset::{render_frame, Dataset, Stats};
 use crate::draw::encode_png;
@@ -33,6 +34,23 @@ pub enum DatasetCommand {
         dir: PathBuf,
         #[arg(long, default_value_t = 1, value_parser = super::at_least_one)]
         every: usize,
+    },
+    /// Where the expert stops for a light: how often the camera shows a lit red or
+    /// yellow lamp, by distance to the stop line, moving and standing.
+    Lights {
+        dir: PathBuf,
+        /// Look at every K-th frame with a stopping light ahead.
+        #[arg(long, default_value_t = 1, value_parser = super::at_least_one)]
+        every: usize,
+        /// Rebuild the scene with far-side signal heads too (what they would show).
+        #[arg(long)]
+        far_side: bool,
+        /// Render the camera this many pixels across (a model's input size, 128 for
+        /// the compact preset) instead of the dataset's.
+        #[arg(long, value_parser = super::at_least_one)]
+        camera_px: Option<usize>,
+        #[arg(long)]
+        json: bool,
     },
     /// Frames, towns, commands, speeds.
     Stats {
@@ -154,6 +172,49 @@ pub fn dataset(args: DatasetArgs) -> anyhow::Result<ExitCode> {
                 100.0 * s.braking,
                 s.actors_mean
             );
+            Ok(ExitCode::SUCCESS)
+        }
+        DatasetCommand::Lights {
+            dir,
+            every,
+            far_side,
+            camera_px,
+            json,
+        } => {
+            let ds = Dataset::open(&dir)?;
+            let heads = far_side.then_some(crate::sensors::scene::SignalHeads::NearAndFar);
+            let px = camera_px.map(|p| p.min(u32::MAX as usize) as u32);
+            let v = crate::dataset::lights::LampVisibility::of(&ds, every, heads, px)?;
+            if json {
+                println!("{}", serde_json::to_string(&v)?);
+                return Ok(ExitCode::SUCCESS);
+            }
+            let pct = |a: usize, n: usize| {
+                if n == 0 {
+                    "—".to_string()
+                } else {
+                    format!("{:.1} %", 100.0 * a as f64 / n as f64)
+                }
+            };
+            println!(
+                "{}: a lit red or yellow lamp in the {}×{} camera, frames with a stopping light ahead (every {}), signal heads {:?}:",
+                dir.display(),
+                v.camera_px[0],
+                v.camera_px[1],
+                v.every,
+                v.signal_heads
+            );
+            println!("  to the stop line  frames  lamp seen  standing  lamp seen standing");
+            for b in &v.bins {
+                println!(
+                    "  {:<16} {:>7}  {:>9}  {:>8}  {:>9}",
+                    b.label,
+                    b.frames,
+                    pct(b.lamp_seen, b.frames),
+                    b.standing,
+                    pct(b.standing_lamp_seen, b.standing)
+                );
+            }
             Ok(ExitCode::SUCCESS)
         }
     }

@@ -17,6 +17,8 @@
 //! Frames: `world` is in the net's frame; `target` and `waypoints` in the ego frame
 //! (x forward, y left, metres).
 
+pub mod lights;
+
 use crate::control::Control;
 use crate::geom::Point2;
 use crate::net::Net;

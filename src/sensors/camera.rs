@@ -48,6 +48,20 @@ impl Default for CameraConfig {
     }
 }
 
+impl CameraConfig {
+    /// The same camera rendering `width` pixels across: the focal length scales
+    /// with it, so the view is the same.
+    pub fn at_width(&self, width: u32) -> CameraConfig {
+        let scale = width as f64 / self.width.max(1) as f64;
+        CameraConfig {
+            width,
+            height: (self.height as f64 * scale).round() as u32,
+            focal_px: self.focal_px * scale,
+            ..self.clone()
+        }
+    }
+}
+
 /// One rendered frame: RGB (row-major, 3 bytes a pixel), depth (metres along the
 /// optical axis, infinite for sky) and semantic classes ([`Class`] values).
 #[derive(Clone, Debug, PartialEq)]

@@ -55,6 +55,25 @@ pub struct SceneConfig {
     pub empty_lot_fraction: f64,
     /// Traffic-light pole height (the mast arm runs at its top), metres.
     pub signal_pole_height_m: f64,
+    /// Where the signal heads hang (`dataset lights` measures what the camera sees).
+    pub signal_heads: SignalHeads,
+}
+
+/// Where a light's signal heads hang.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum SignalHeads {
+    /// Over each lane at its stop line, on a mast arm from the near kerb (European
+    /// practice). A car standing at the line has its head overhead, above the
+    /// camera's view: on the expert's frames standing within 5 m of a red light's
+    /// line, the 256² camera shows the lamp in 11 % of them.
+    #[default]
+    Near,
+    /// Those, and a second head per lane beyond the junction, over the lane it
+    /// leads to, facing back at the stop line (US practice: the MUTCD asks for a
+    /// signal face beyond the stop line). CARLA keeps its heads in view another way:
+    /// its trigger boxes stop cars metres before the head.
+    NearAndFar,
 }
 
 impl Default for SceneConfig {
@@ -76,6 +95,7 @@ impl Default for SceneConfig {
             building_height_max_m: 30.0,
             empty_lot_fraction: 0.15,
             signal_pole_height_m: 5.6,
+            signal_heads: SignalHeads::Near,
         }
     }
 }
@@ -423,41 +443,67 @@ fn place_signals(
         );
         if controls.contains(&Some(StopControl::TrafficLight)) {
             let h = cfg.signal_pole_height_m;
-            solids.push(Cuboid::standing(
-                kerb,
-                0.0,
-                [0.25, 0.25, h],
-                0.0,
-                Class::Pole,
-                grey,
-            ));
             // The mast arm reaches over every car lane of the edge.
             let (far_end, _) = lane_end(cars[cars.len() - 1].1);
             let far = far_end - dir * 0.3 - to_right * (cars[cars.len() - 1].1.width.0 / 2.0);
-            let span = far - kerb;
-            let arm_len = span.norm();
-            if arm_len > 0.1 {
-                let mid = kerb + span / 2.0;
-                solids.push(Cuboid::standing(
-                    mid,
-                    span.y.atan2(span.x),
-                    [arm_len, 0.15, 0.15],
-                    h - 0.3,
-                    Class::Pole,
-                    grey,
-                ));
-            }
+            mast(solids, kerb, far, h);
+            // Beyond the junction (SignalHeads::NearAndFar): where each lane's head
+            // connection enters the lane it leads to, and a mast from the kerb there.
+            let mut far_heads: Vec<(Point2, f64, String, u32)> = Vec::new();
+            let mut far_kerb = None;
             for ((lane_id, lane), ctl) in cars.iter().zip(&controls) {
                 if *ctl != Some(StopControl::TrafficLight) {
                     continue;
                 }
-                let Some((tls, link_index)) = head_link(net, *lane_id) else {
+                let Some((c, tls, link_index)) = head_link(net, *lane_id) else {
                     continue;
                 };
                 let (lend, ldir) = lane_end(lane);
                 solids.push(Cuboid::standing(
                     lend - ldir * 0.3,
                     facing,
+                    [0.35, 0.4, 1.0],
+                    h - 1.35,
+                    Class::SignalHead,
+                    Class::SignalHead.color(),
+                ));
+                heads.push(SignalHead {
+                    solid: solids.len() - 1,
+                    tls: tls.clone(),
+                    link_index,
+                });
+                if cfg.signal_heads != SignalHeads::NearAndFar {
+                    continue;
+                }
+                let to = net.lane(c.to_lane);
+                let pts = to.shape.points();
+                let (Some(&a), Some(&b)) = (pts.first(), pts.get(1)) else {
+                    continue;
+                };
+                let out = (b - a).try_normalize(1e-9).unwrap_or(ldir);
+                let at = a + out * 0.5;
+                let back = lend - at;
+                if back.norm() < 1.0 {
+                    continue;
+                }
+                let out_right = Vector2::new(out.y, -out.x);
+                far_kerb.get_or_insert_with(|| {
+                    off_carriageway(ground, at + out_right * (to.width.0 / 2.0 + 0.7), out_right)
+                });
+                // It faces the stop line it serves.
+                far_heads.push((at, back.y.atan2(back.x), tls, link_index));
+            }
+            if let Some(kerb) = far_kerb {
+                let reach = far_heads
+                    .iter()
+                    .map(|(p, ..)| *p)
+                    .max_by(|p, q| (*p - kerb).norm().total_cmp(&(*q - kerb).norm()));
+                mast(solids, kerb, reach.unwrap_or(kerb), h);
+            }
+            for (at, yaw, tls, link_index) in far_heads {
+                solids.push(Cuboid::standing(
+                    at,
+                    yaw,
                     [0.35, 0.4, 1.0],
                     h - 1.35,
                     Class::SignalHead,
@@ -490,18 +536,43 @@ fn place_signals(
     }
 }
 
-/// The light and link index a lane's head shows: its straight-on connection's, else
-/// its first controlled one's.
-fn head_link(net: &Net, lane: LaneId) -> Option<(String, u32)> {
+/// The connection whose light a lane's head shows — its straight-on one, else its
+/// first controlled one — with that light and link index.
+fn head_link(net: &Net, lane: LaneId) -> Option<(&crate::net::Connection, String, u32)> {
     let controlled: Vec<_> = net
         .outgoing(lane)
         .filter(|c| c.tls.is_some() && c.link_index.is_some())
         .collect();
-    let c = controlled
+    let c = *controlled
         .iter()
         .find(|c| c.dir == Direction::Straight)
         .or(controlled.first())?;
-    Some((net.traffic_light(c.tls?).id.clone(), c.link_index?))
+    Some((c, net.traffic_light(c.tls?).id.clone(), c.link_index?))
+}
+
+/// A signal pole `h` metres tall at `kerb`, its arm reaching out to `to`.
+fn mast(solids: &mut Vec<Cuboid>, kerb: Point2, to: Point2, h: f64) {
+    let grey = Class::Pole.color();
+    solids.push(Cuboid::standing(
+        kerb,
+        0.0,
+        [0.25, 0.25, h],
+        0.0,
+        Class::Pole,
+        grey,
+    ));
+    let span = to - kerb;
+    let arm_len = span.norm();
+    if arm_len > 0.1 {
+        solids.push(Cuboid::standing(
+            kerb + span / 2.0,
+            span.y.atan2(span.x),
+            [arm_len, 0.15, 0.15],
+            h - 0.3,
+            Class::Pole,
+            grey,
+        ));
+    }
 }
 
 /// Most cells of the building grid (16 M: a 8 km square net at 2 m).

@@ -184,10 +184,7 @@ pub struct SampleSet {
 /// The dataset rig scaled to the model's input sizes.
 pub fn scaled_rig(rig: &SensorRig, cfg: &SampleConfig) -> SensorRig {
     let mut r = rig.clone();
-    let scale = cfg.image_px as f64 / rig.camera.width.max(1) as f64;
-    r.camera.focal_px = rig.camera.focal_px * scale;
-    r.camera.width = cfg.image_px;
-    r.camera.height = (rig.camera.height as f64 * scale).round() as u32;
+    r.camera = rig.camera.at_width(cfg.image_px);
     let (rows, _) = rig.bev.shape();
     r.bev.pixels_per_meter = rig.bev.pixels_per_meter * cfg.bev_px as f64 / rows.max(1) as f64;
     r
