@@ -818,13 +818,7 @@ fn a_red_light_renders_red_and_turns_green_with_the_state() {
 fn at_the_stop_line_only_a_far_side_head_is_in_view() {
     let net = tiny_net();
     let near = Scene::build(&net, &SceneConfig::default());
-    let both = Scene::build(
-        &net,
-        &SceneConfig {
-            signal_heads: SignalHeads::NearAndFar,
-            ..SceneConfig::default()
-        },
-    );
+    let both = Scene::build_with(&net, &SceneConfig::default(), SignalHeads::NearAndFar);
     assert_eq!(both.heads.len(), 2 * near.heads.len());
     let red = Lamp::Red.color();
     let shot = |scene: &Scene, x: f64, state: &str| {

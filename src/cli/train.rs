@@ -71,6 +71,12 @@ pub struct TrainArgs {
     /// keep every N-th (1: all).
     #[arg(long, default_value_t = 1, value_parser = crate::cli::at_least_one)]
     pub standstill_every: usize,
+    /// Hang the scene's signal heads this way when rendering the samples (`near`, the
+    /// datasets' default; `near-and-far`: a head beyond the junction too, in view
+    /// from the stop line — `dataset lights`); the model's rig.json keeps it, so it
+    /// drives seeing the same.
+    #[arg(long, value_enum)]
+    pub signal_heads: Option<crate::sensors::scene::SignalHeads>,
     /// Continue from OUT/checkpoint.json.
     #[arg(long)]
     pub resume: bool,
@@ -151,6 +157,7 @@ pub(crate) fn resolve(args: &TrainArgs) -> anyhow::Result<(ModelConfig, TrainCon
     );
     cfg.samples.validation_share = args.validation_share;
     cfg.samples.standstill_every = args.standstill_every;
+    cfg.samples.signal_heads = args.signal_heads;
     if let Some(l) = &args.loss {
         cfg.loss = parse::<WaypointLoss>("loss", l, "l2, l1")?;
     }

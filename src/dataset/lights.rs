@@ -71,13 +71,13 @@ impl LampVisibility {
         camera_px: Option<u32>,
     ) -> Result<LampVisibility, DatasetError> {
         let mut rig = ds.index.rig.clone();
+        if let Some(h) = heads {
+            rig.signal_heads = h;
+        }
         if let Some(px) = camera_px {
             rig.camera = rig.camera.at_width(px);
         }
-        let mut scene_cfg = ds.index.scene.clone();
-        if let Some(h) = heads {
-            scene_cfg.signal_heads = h;
-        }
+        let scene_cfg = &ds.index.scene;
         let every = every.max(1);
         let mut bins: Vec<LampBin> = (0..=BINS_M.len())
             .map(|i| LampBin {
@@ -104,7 +104,7 @@ impl LampVisibility {
                 }
                 if !scenes.contains_key(&r.net) {
                     let net = crate::net::Net::from_file(ds.net_path(i))?;
-                    let s = Sensing::new(&net, &scene_cfg, rig.clone());
+                    let s = Sensing::new(&net, scene_cfg, rig.clone());
                     scenes.insert(r.net.clone(), s);
                 }
                 let obs = scenes[&r.net].observe(&f.world, camera_only, f.sensor_seed);
@@ -122,7 +122,7 @@ impl LampVisibility {
         }
         Ok(LampVisibility {
             camera_px,
-            signal_heads: scene_cfg.signal_heads,
+            signal_heads: rig.signal_heads,
             every,
             bins,
         })

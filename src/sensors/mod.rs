@@ -141,6 +141,9 @@ pub struct SensorRig {
     pub lidar: LidarConfig,
     pub bev: BevConfig,
     pub camera: CameraConfig,
+    /// Where the scene these sensors see hangs its signal heads (the scene is built
+    /// with it: [`Sensing::new`]). Rigs written before it read as `near`.
+    pub signal_heads: scene::SignalHeads,
 }
 
 /// What the sensors need that does not change from tick to tick: a net's scene and
@@ -155,7 +158,7 @@ impl Sensing {
     /// Build the scene of `net`.
     pub fn new(net: &crate::net::Net, scene: &SceneConfig, rig: SensorRig) -> Sensing {
         Sensing {
-            scene: Scene::build(net, scene),
+            scene: Scene::build_with(net, scene, rig.signal_heads),
             rig,
         }
     }

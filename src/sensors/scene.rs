@@ -55,12 +55,12 @@ pub struct SceneConfig {
     pub empty_lot_fraction: f64,
     /// Traffic-light pole height (the mast arm runs at its top), metres.
     pub signal_pole_height_m: f64,
-    /// Where the signal heads hang (`dataset lights` measures what the camera sees).
-    pub signal_heads: SignalHeads,
 }
 
-/// Where a light's signal heads hang.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+/// Where a light's signal heads hang. A choice of the sensor rig
+/// ([`super::SensorRig::signal_heads`]), not of the scene's config: a model trained
+/// seeing far-side heads needs them when it drives, so its `rig.json` carries it.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize, clap::ValueEnum)]
 #[serde(rename_all = "snake_case")]
 pub enum SignalHeads {
     /// Over each lane at its stop line, on a mast arm from the near kerb (European
@@ -95,7 +95,6 @@ impl Default for SceneConfig {
             building_height_max_m: 30.0,
             empty_lot_fraction: 0.15,
             signal_pole_height_m: 5.6,
-            signal_heads: SignalHeads::Near,
         }
     }
 }
@@ -166,6 +165,11 @@ pub struct Scene {
 impl Scene {
     /// Build the scene of `net`.
     pub fn build(net: &Net, config: &SceneConfig) -> Scene {
+        Scene::build_with(net, config, SignalHeads::Near)
+    }
+
+    /// [`Scene::build`] with the signal heads hung as `heads` says.
+    pub fn build_with(net: &Net, config: &SceneConfig, signal_heads: SignalHeads) -> Scene {
         let [xmin, ymin, xmax, ymax] = net.location.conv_boundary;
         let m = config.margin_m.max(0.0);
         let bbox = [xmin - m, ymin - m, xmax + m, ymax + m];
@@ -173,7 +177,7 @@ impl Scene {
         paint_ground(net, config, &mut ground);
         let mut solids = Vec::new();
         let mut heads = Vec::new();
-        place_signals(net, config, &ground, &mut solids, &mut heads);
+        place_signals(net, config, signal_heads, &ground, &mut solids, &mut heads);
         place_buildings(&ground, bbox, config, &mut solids);
         let index = RTree::bulk_load(
             solids
@@ -416,6 +420,7 @@ fn off_carriageway(g: &GroundMap, p: Point2, out: Vector2) -> Point2 {
 fn place_signals(
     net: &Net,
     cfg: &SceneConfig,
+    signal_heads: SignalHeads,
     ground: &GroundMap,
     solids: &mut Vec<Cuboid>,
     heads: &mut Vec<SignalHead>,
@@ -472,7 +477,7 @@ fn place_signals(
                     tls: tls.clone(),
                     link_index,
                 });
-                if cfg.signal_heads != SignalHeads::NearAndFar {
+                if signal_heads != SignalHeads::NearAndFar {
                     continue;
                 }
                 let to = net.lane(c.to_lane);

@@ -46,6 +46,11 @@ pub struct SampleConfig {
     /// over and outweigh the moments that matter, the stops and the starts.
     #[serde(default = "every_one")]
     pub standstill_every: usize,
+    /// Render the samples with the signal heads hung this way instead of as the
+    /// datasets' rig had them (the frames keep every light's state within the
+    /// camera's reach, so any placement can be rendered); the model's rig says so.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub signal_heads: Option<crate::sensors::scene::SignalHeads>,
 }
 
 fn every_one() -> usize {
@@ -91,6 +96,7 @@ impl Default for SampleConfig {
             augment_max_shift_m: 1.0,
             validation_share: 0.1,
             standstill_every: 1,
+            signal_heads: None,
         }
     }
 }
@@ -185,6 +191,9 @@ pub struct SampleSet {
 pub fn scaled_rig(rig: &SensorRig, cfg: &SampleConfig) -> SensorRig {
     let mut r = rig.clone();
     r.camera = rig.camera.at_width(cfg.image_px);
+    if let Some(h) = cfg.signal_heads {
+        r.signal_heads = h;
+    }
     let (rows, _) = rig.bev.shape();
     r.bev.pixels_per_meter = rig.bev.pixels_per_meter * cfg.bev_px as f64 / rows.max(1) as f64;
     r
@@ -374,6 +383,37 @@ impl SampleSet {
 mod tests {
     use super::*;
     use crate::dataset::{ExpertLabels, HazardKind};
+
+    /// The model's rig: the camera at the model's size, the same view; the signal
+    /// heads the datasets' unless the samples ask for others. A rig.json from before
+    /// the field reads as near-side heads.
+    #[test]
+    fn the_models_rig_scales_the_camera_and_keeps_or_sets_the_signal_heads() {
+        use crate::sensors::scene::SignalHeads;
+        let data = SensorRig::default();
+        let cfg = SampleConfig {
+            image_px: 128,
+            ..SampleConfig::default()
+        };
+        let r = scaled_rig(&data, &cfg);
+        assert_eq!((r.camera.width, r.camera.height), (128, 128));
+        assert!((r.camera.focal_px / data.camera.focal_px - 0.5).abs() < 1e-12);
+        assert_eq!(r.signal_heads, SignalHeads::Near);
+        let far = SampleConfig {
+            signal_heads: Some(SignalHeads::NearAndFar),
+            ..cfg
+        };
+        assert_eq!(
+            scaled_rig(&data, &far).signal_heads,
+            SignalHeads::NearAndFar
+        );
+        let mut v = serde_json::to_value(&data).unwrap();
+        v.as_object_mut().unwrap().remove("signal_heads");
+        let old: SensorRig = serde_json::from_value(v).unwrap();
+        assert_eq!(old, data);
+        let json = serde_json::to_value(scaled_rig(&data, &far)).unwrap();
+        assert_eq!(json["signal_heads"], "near_and_far");
+    }
 
     fn frame(spacing: f64, target_speed: f64, light_stop_m: Option<f64>) -> Frame {
         use crate::world::{Ego, World};
