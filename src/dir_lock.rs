@@ -4,7 +4,9 @@
 //! checkpoints or records. [`DirLock::acquire`] takes an exclusive advisory lock
 //! (`flock`, std's `File::try_lock`) on `DIR/.tat-sumo.lock`; the OS drops it when the
 //! process ends, however it ends, so a killed run leaves nothing stale behind. The
-//! file itself stays (empty) and means nothing without the lock.
+//! file itself stays (empty) and means nothing without the lock. On a filesystem that
+//! cannot lock (some network mounts answer ENOLCK) the folder is used unguarded, with
+//! a warning, rather than not at all.
 
 use std::fs::{File, OpenOptions, TryLockError};
 use std::path::{Path, PathBuf};
@@ -53,7 +55,14 @@ impl DirLock {
             Err(TryLockError::WouldBlock) => Err(LockError::Busy {
                 dir: dir.to_path_buf(),
             }),
-            Err(TryLockError::Error(e)) => Err(io(e)),
+            Err(TryLockError::Error(e)) => {
+                tracing::warn!(
+                    path = %path.display(),
+                    error = %e,
+                    "cannot lock the folder; nothing keeps a second process out of it"
+                );
+                Ok(DirLock { _file: file })
+            }
         }
     }
 }
