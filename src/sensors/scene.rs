@@ -464,19 +464,14 @@ fn place_signals(
                     continue;
                 };
                 let (lend, ldir) = lane_end(lane);
-                solids.push(Cuboid::standing(
-                    lend - ldir * 0.3,
-                    facing,
-                    [0.35, 0.4, 1.0],
-                    h - 1.35,
-                    Class::SignalHead,
-                    Class::SignalHead.color(),
-                ));
-                heads.push(SignalHead {
-                    solid: solids.len() - 1,
-                    tls: tls.clone(),
+                hang_head(
+                    solids,
+                    heads,
+                    (lend - ldir * 0.3, facing),
+                    h,
+                    tls.clone(),
                     link_index,
-                });
+                );
                 if signal_heads != SignalHeads::NearAndFar {
                     continue;
                 }
@@ -506,19 +501,7 @@ fn place_signals(
                 mast(solids, kerb, reach.unwrap_or(kerb), h);
             }
             for (at, yaw, tls, link_index) in far_heads {
-                solids.push(Cuboid::standing(
-                    at,
-                    yaw,
-                    [0.35, 0.4, 1.0],
-                    h - 1.35,
-                    Class::SignalHead,
-                    Class::SignalHead.color(),
-                ));
-                heads.push(SignalHead {
-                    solid: solids.len() - 1,
-                    tls,
-                    link_index,
-                });
+                hang_head(solids, heads, (at, yaw), h, tls, link_index);
             }
         } else if controls.contains(&Some(StopControl::StopSign)) {
             solids.push(Cuboid::standing(
@@ -553,6 +536,31 @@ fn head_link(net: &Net, lane: LaneId) -> Option<(&crate::net::Connection, String
         .find(|c| c.dir == Direction::Straight)
         .or(controlled.first())?;
     Some((c, net.traffic_light(c.tls?).id.clone(), c.link_index?))
+}
+
+/// A signal head's housing at `(position, yaw)` (its +x facing the traffic it
+/// controls) under a mast arm `h` metres up, showing `link_index` of light `tls`.
+fn hang_head(
+    solids: &mut Vec<Cuboid>,
+    heads: &mut Vec<SignalHead>,
+    (at, yaw): (Point2, f64),
+    h: f64,
+    tls: String,
+    link_index: u32,
+) {
+    solids.push(Cuboid::standing(
+        at,
+        yaw,
+        [0.35, 0.4, 1.0],
+        h - 1.35,
+        Class::SignalHead,
+        Class::SignalHead.color(),
+    ));
+    heads.push(SignalHead {
+        solid: solids.len() - 1,
+        tls,
+        link_index,
+    });
 }
 
 /// A signal pole `h` metres tall at `kerb`, its arm reaching out to `to`.
