@@ -158,6 +158,7 @@ mod topdown {
             route: &route,
             target: Some(Point2::new(10.0, 0.0)),
             waypoints: &[Point2::new(5.0, 2.0)],
+            caption: &[],
         };
         let cfg = TopDownConfig::default();
         let img = render(&scene, &w, &overlay, &cfg);
@@ -182,7 +183,38 @@ mod topdown {
         assert!(blue > 20, "{blue} route pixels");
         let png = tat_sumo::draw::encode_png(256, 256, &img);
         keep("topdown.png", &png);
-        assert_eq!(decode(&png), (256, 256, img));
+        assert_eq!(decode(&png), (256, 256, img.clone()));
+
+        // A caption is printed at the top left, over a dark band, and nowhere else.
+        let caption = [
+            "heads: speed 0.0 m/s, light stop 0.93".to_string(),
+            "driver: creep".to_string(),
+        ];
+        let captioned = render(
+            &scene,
+            &w,
+            &Overlay {
+                caption: &caption,
+                ..overlay
+            },
+            &cfg,
+        );
+        let ink = (0..32 * 256)
+            .filter(|&i| captioned[i * 3..i * 3 + 3].iter().all(|&v| v > 200))
+            .count();
+        assert!(
+            ink > 100,
+            "{ink} near-white caption pixels in the top 32 rows"
+        );
+        assert_eq!(
+            captioned[40 * 256 * 3..],
+            img[40 * 256 * 3..],
+            "below the band nothing changes"
+        );
+        keep(
+            "topdown-caption.png",
+            &tat_sumo::draw::encode_png(256, 256, &captioned),
+        );
     }
 }
 

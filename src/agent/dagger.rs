@@ -154,6 +154,7 @@ impl Agent for DaggerAgent {
             waypoints: expert.waypoints,
             labels: expert.labels,
             fallback: !drives && learner.fallback,
+            heads: learner.heads.filter(|_| !drives),
         })
     }
 

@@ -76,6 +76,9 @@ pub struct AgentOutput {
     /// not from the agent's model: the episode blames red lights run just after on
     /// the fallback (`meta.fallback_red_lights` of the route's record).
     pub fallback: bool,
+    /// What a model with driving-state heads read and who drove on it this tick
+    /// (recordings show it); `None` for agents without heads.
+    pub heads: Option<neural::HeadsReading>,
 }
 
 impl AgentOutput {
@@ -86,6 +89,7 @@ impl AgentOutput {
             waypoints,
             labels: None,
             fallback: false,
+            heads: None,
         }
     }
 

@@ -226,13 +226,45 @@ pub enum HeadsUse {
 
 /// What drives the ego at a tick.
 #[derive(Clone, Copy, Debug, PartialEq)]
-enum Driver {
+pub enum Driver {
     /// The creep controller (Transfuser 2022's fallback).
     Creep,
     /// The heads' speed, m/s, along the waypoints' path.
     HeadsSpeed(f64),
     /// The waypoints alone (TAT.md's PID).
     Waypoints,
+}
+
+impl std::fmt::Display for Driver {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Driver::Creep => write!(f, "creep"),
+            Driver::HeadsSpeed(v) => write!(f, "heads' speed {v:.1} m/s"),
+            Driver::Waypoints => write!(f, "waypoints"),
+        }
+    }
+}
+
+/// A heads model's tick: what its heads said at the last forward and who drove on it
+/// ([`AgentOutput::heads`]). Shown as two lines, as recordings print it.
+#[derive(Clone, Debug, PartialEq)]
+pub struct HeadsReading {
+    pub state: DrivingState,
+    pub driver: Driver,
+}
+
+impl std::fmt::Display for HeadsReading {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let mut said = Vec::new();
+        if let Some(v) = self.state.speed {
+            said.push(format!("speed {v:.1} m/s"));
+        }
+        if let Some(p) = self.state.light_stop {
+            said.push(format!("light stop {p:.2}"));
+        }
+        writeln!(f, "heads: {}", said.join(", "))?;
+        write!(f, "driver: {}", self.driver)
+    }
 }
 
 impl HeadsUse {
@@ -578,7 +610,11 @@ impl Agent for NeuralAgent {
             _ => self.controller.step(&self.waypoints, speed),
         };
         let fallback = driver == Driver::Creep;
-        let out = AgentOutput::new(control, self.waypoints.clone());
+        let mut out = AgentOutput::new(control, self.waypoints.clone());
+        out.heads = self
+            .state
+            .clone()
+            .map(|state| HeadsReading { state, driver });
         Ok(if fallback { out.from_fallback() } else { out })
     }
 }

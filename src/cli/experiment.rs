@@ -255,15 +255,18 @@ pub fn run(args: ExperimentArgs) -> anyhow::Result<ExitCode> {
                 }
                 let agent = &agents[name];
                 for &seed in &e.seeds {
-                    let argv = exp.eval_args(e, name, agent, seed);
+                    let mut argv = exp.eval_args(e, name, agent, seed);
+                    if let Some(j) = args.jobs {
+                        // The command printed is the one run.
+                        if let Some(i) = argv.iter().position(|a| a == "--jobs") {
+                            argv[i + 1] = j.to_string().into();
+                        }
+                    }
                     let what = format!("evaluation {ename:?}, model {name:?}, seed {seed}");
                     let mut eargs = parse_eval(&argv, &exp, &what)?;
-                    if let Some(j) = args.jobs {
-                        eargs.jobs = j;
-                    }
                     let cfg = super::eval::prepare(&eargs).with_context(|| what.clone())?;
                     let provenance = cfg.provenance(agent)?;
-                    let line = shell_line("tat-sumo", &exp.eval_args(e, name, agent, seed));
+                    let line = shell_line("tat-sumo", &argv);
                     match eval_state(&eargs.out, &provenance, cfg.routes.routes.len())? {
                         EvalState::Done { records } => {
                             println!("eval {ename} {name} seed {seed}: done ({records} routes)");

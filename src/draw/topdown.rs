@@ -40,7 +40,17 @@ pub struct Overlay<'a> {
     pub route: &'a [Point2],
     pub target: Option<Point2>,
     pub waypoints: &'a [Point2],
+    /// Lines printed at the top left, over a dark band (a recording's "why": what
+    /// the agent's heads said, who drove).
+    pub caption: &'a [String],
 }
+
+/// Caption text: em size, line pitch and margin, pixels.
+const CAPTION_PX: f64 = 11.0;
+const CAPTION_LINE_PX: f64 = 14.0;
+const CAPTION_MARGIN_PX: f64 = 4.0;
+const CAPTION_BAND: Rgb = [20, 20, 20];
+const CAPTION_INK: Rgb = [245, 245, 245];
 
 const TERRAIN: Rgb = [70, 95, 55];
 const EGO: Rgb = [230, 30, 30];
@@ -118,6 +128,26 @@ pub fn render(scene: &Scene, world: &World, overlay: &Overlay<'_>, cfg: &TopDown
     }
     if let Some(t) = overlay.target {
         c.fill_circle(to_px(t), 4.0, TARGET);
+    }
+    if !overlay.caption.is_empty() {
+        let widest = overlay
+            .caption
+            .iter()
+            .map(|l| super::text::width(l, CAPTION_PX))
+            .fold(0.0, f64::max);
+        let m = CAPTION_MARGIN_PX;
+        let band_h = overlay.caption.len() as f64 * CAPTION_LINE_PX + m;
+        c.fill_rect(
+            0.0,
+            0.0,
+            (widest + 2.0 * m).min(n as f64),
+            band_h,
+            CAPTION_BAND,
+        );
+        for (i, line) in overlay.caption.iter().enumerate() {
+            let mid = m + (i as f64 + 0.5) * CAPTION_LINE_PX;
+            c.text(m, mid, line, CAPTION_PX, CAPTION_INK);
+        }
     }
     c.into_rgb()
 }

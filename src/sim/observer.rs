@@ -104,10 +104,22 @@ impl TickObserver for Recording {
             .take(RECORDED_ROUTE_POINTS)
             .map(|p| p.p)
             .collect();
+        let mut caption = vec![format!(
+            "{:.1} s, {:.1} m/s",
+            view.world.time.0, view.world.ego.speed
+        )];
+        if let Some(o) = view.output {
+            match &o.heads {
+                Some(h) => caption.extend(h.to_string().lines().map(str::to_string)),
+                None if o.fallback => caption.push("driver: creep".to_string()),
+                None => {}
+            }
+        }
         let overlay = Overlay {
             route: &route,
             target: Some(view.target),
             waypoints: view.output.map(|o| o.waypoints.as_slice()).unwrap_or(&[]),
+            caption: &caption,
         };
         self.record(view.tick, view.world, view.observation, &overlay);
     }

@@ -285,6 +285,7 @@ impl Agent for ExpertAgent {
             waypoints,
             labels: Some(labels),
             fallback: false,
+            heads: None,
         })
     }
 }
