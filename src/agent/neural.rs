@@ -222,6 +222,11 @@ pub enum HeadsUse {
     /// back at a predicted red. A light head that mistakes green for red then costs
     /// a creep, not a standstill.
     Gate,
+    /// The speed head alone gives the speed (its standstill class holds the
+    /// expert's stops at red too), the waypoints the path; the light head only holds
+    /// the creep back. A light head unsure between several lamps in view then costs
+    /// no standstill.
+    Speed,
 }
 
 /// What drives the ego at a tick.
@@ -277,7 +282,9 @@ impl HeadsUse {
         }
         match (self, state) {
             (HeadsUse::Drive, Some(_)) if red => Driver::HeadsSpeed(0.0),
-            (HeadsUse::Drive, Some(DrivingState { speed: Some(v), .. })) => Driver::HeadsSpeed(*v),
+            (HeadsUse::Drive | HeadsUse::Speed, Some(DrivingState { speed: Some(v), .. })) => {
+                Driver::HeadsSpeed(*v)
+            }
             _ => Driver::Waypoints,
         }
     }
@@ -682,7 +689,7 @@ mod tests {
     }
 
     #[test]
-    fn heads_drive_or_gate_and_no_creep_passes_a_predicted_red() {
+    fn heads_drive_gate_or_give_the_speed_and_no_creep_passes_a_predicted_red() {
         let state = |speed: f64, light_stop: f64| DrivingState {
             speed: Some(speed),
             light_stop: Some(light_stop),
@@ -695,7 +702,7 @@ mod tests {
             asked.set(true);
             true
         };
-        for heads in [HeadsUse::Drive, HeadsUse::Gate] {
+        for heads in [HeadsUse::Drive, HeadsUse::Gate, HeadsUse::Speed] {
             // At a predicted red the creep's clock is not even asked.
             assert_ne!(heads.driver(Some(&red), watched), Driver::Creep);
             assert!(!asked.get());
@@ -716,6 +723,16 @@ mod tests {
         assert_eq!(
             HeadsUse::Gate.driver(Some(&green), never),
             Driver::Waypoints
+        );
+        // The speed head drives through a predicted red (its own class says stop there),
+        // which holds only the creep back.
+        assert_eq!(
+            HeadsUse::Speed.driver(Some(&red), due),
+            Driver::HeadsSpeed(4.0)
+        );
+        assert_eq!(
+            HeadsUse::Speed.driver(Some(&state(0.0, 0.1)), never),
+            Driver::HeadsSpeed(0.0)
         );
         // A light head alone (no speed head): a red stops the driving heads.
         let light_only = DrivingState {

@@ -33,8 +33,9 @@ pub struct NeuralArgs {
     #[arg(long)]
     pub no_creep: bool,
     /// How a model with driving-state heads (`train --heads`) drives: `drive`, the
-    /// heads' speed on the waypoints' path; `gate`, the waypoints alone, the light
-    /// head only holding the creep back at a predicted red.
+    /// heads' speed on the waypoints' path (0 at a predicted red); `gate`, the
+    /// waypoints alone; `speed`, the speed head's speed alone — with `gate` and
+    /// `speed` the light head only holds the creep back at a predicted red.
     #[arg(long, value_enum, default_value_t = HeadsUse::Drive)]
     pub heads: HeadsUse,
 }
