@@ -812,14 +812,13 @@ fn a_red_light_renders_red_and_turns_green_with_the_state() {
 }
 
 /// Standing at the stop line, the near-side head hangs overhead, out of the camera's
-/// view; the far-side one (`SignalHeads::NearAndFar`) beyond the junction is in it and
-/// shows the same link's state. Far from the line both heads are in view.
+/// view; a far-side one (`SignalHeads::NearAndFar` over the lane the head's link leads
+/// to, `NearAndOpposite` straight across in line with the lane) is in it and shows the
+/// same link's state. Far from the line both heads are in view.
 #[test]
 fn at_the_stop_line_only_a_far_side_head_is_in_view() {
     let net = tiny_net();
     let near = Scene::build(&net, &SceneConfig::default());
-    let both = Scene::build_with(&net, &SceneConfig::default(), SignalHeads::NearAndFar);
-    assert_eq!(both.heads.len(), 2 * near.heads.len());
     let red = Lamp::Red.color();
     let shot = |scene: &Scene, x: f64, state: &str| {
         let mut w = world(Pose2::new(x, -4.8, 0.0), vec![]);
@@ -829,14 +828,43 @@ fn at_the_stop_line_only_a_far_side_head_is_in_view() {
     // Ego on WJ_0, its front 0.5 m before the stop line at x = 92.
     let at_line = 92.0 - 0.5 - 4.5 / 2.0;
     assert_eq!(shot(&near, at_line, "rr"), 0, "the near head is overhead");
-    assert!(shot(&both, at_line, "rr") > 0, "the far head is in view");
-    assert_eq!(shot(&both, at_line, "GG"), 0, "and shows the light's state");
-    // 12 m back, the near heads are in view too: more red than with them alone.
-    assert!(shot(&both, 80.0, "rr") > shot(&near, 80.0, "rr"));
-    // Each far head faces back towards its approach (west, where the ego comes from).
-    for h in &both.heads[near.heads.len()..] {
-        let yaw = both.solids[h.solid].yaw;
-        assert!(yaw.cos() < 0.0, "far head yaw {yaw}");
+    for heads in [SignalHeads::NearAndFar, SignalHeads::NearAndOpposite] {
+        let both = Scene::build_with(&net, &SceneConfig::default(), heads);
+        assert_eq!(both.heads.len(), 2 * near.heads.len(), "{heads:?}");
+        assert!(
+            shot(&both, at_line, "rr") > 0,
+            "{heads:?}: the far head is in view"
+        );
+        assert_eq!(
+            shot(&both, at_line, "GG"),
+            0,
+            "{heads:?}: it shows the light's state"
+        );
+        // 12 m back, the near heads are in view too: more red than with them alone.
+        assert!(
+            shot(&both, 80.0, "rr") > shot(&near, 80.0, "rr"),
+            "{heads:?}"
+        );
+        for (h, n) in both.heads[near.heads.len()..].iter().zip(&near.heads) {
+            let (far, near_head) = (&both.solids[h.solid], &near.solids[n.solid]);
+            // Each faces back towards its approach (west, where the ego comes from),
+            // beyond the stop line.
+            assert!(far.yaw.cos() < 0.0, "{heads:?}: far head yaw {}", far.yaw);
+            assert!(
+                far.center[0] > 92.0 + 3.0,
+                "{heads:?}: far head at {:?}",
+                far.center
+            );
+            if heads == SignalHeads::NearAndOpposite {
+                // In line with the lane it serves, as its near head is.
+                assert!(
+                    (far.center[1] - near_head.center[1]).abs() < 0.05,
+                    "far head at y {}, its lane's near head at {}",
+                    far.center[1],
+                    near_head.center[1]
+                );
+            }
+        }
     }
 }
 

@@ -42,9 +42,11 @@ pub enum DatasetCommand {
         /// Look at every K-th frame with a stopping light ahead.
         #[arg(long, default_value_t = 1, value_parser = super::at_least_one)]
         every: usize,
-        /// Rebuild the scene with far-side signal heads too (what they would show).
-        #[arg(long)]
-        far_side: bool,
+        /// Rebuild the scene with these signal heads (what they would show) instead
+        /// of the dataset's: `near-and-far`, `near-and-opposite` (see `train
+        /// --signal-heads`).
+        #[arg(long, value_enum)]
+        signal_heads: Option<crate::sensors::scene::SignalHeads>,
         /// Render the camera this many pixels across (a model's input size, 128 for
         /// the compact preset) instead of the dataset's.
         #[arg(long, value_parser = super::at_least_one)]
@@ -177,12 +179,12 @@ pub fn dataset(args: DatasetArgs) -> anyhow::Result<ExitCode> {
         DatasetCommand::Lights {
             dir,
             every,
-            far_side,
+            signal_heads,
             camera_px,
             json,
         } => {
             let ds = Dataset::open(&dir)?;
-            let heads = far_side.then_some(crate::sensors::scene::SignalHeads::NearAndFar);
+            let heads = signal_heads;
             let px = camera_px.map(|p| p.min(u32::MAX as usize) as u32);
             let v = crate::dataset::lights::LampVisibility::of(&ds, every, heads, px)?;
             if json {

@@ -74,6 +74,13 @@ pub enum SignalHeads {
     /// signal face beyond the stop line). CARLA keeps its heads in view another way:
     /// its trigger boxes stop cars metres before the head.
     NearAndFar,
+    /// Those near heads, and a second head per lane straight across the junction,
+    /// in line with the lane it serves — turn lanes too — facing it (the MUTCD's
+    /// far-side faces, and CARLA Town05's). Over the lane it leads to
+    /// ([`NearAndFar`](Self::NearAndFar)) a turn lane's head stands off to the side,
+    /// out of the camera's view at the line; here every lane's head is straight
+    /// ahead of a car standing at its line.
+    NearAndOpposite,
 }
 
 impl Default for SceneConfig {
@@ -452,10 +459,11 @@ fn place_signals(
             let (far_end, _) = lane_end(cars[cars.len() - 1].1);
             let far = far_end - dir * 0.3 - to_right * (cars[cars.len() - 1].1.width.0 / 2.0);
             mast(solids, kerb, far, h);
-            // Beyond the junction (SignalHeads::NearAndFar): where each lane's head
-            // connection enters the lane it leads to, and a mast from the kerb there.
+            // Beyond the junction (SignalHeads::NearAndFar / NearAndOpposite): a
+            // second head per lane, and a mast from the kerb there.
             let mut far_heads: Vec<(Point2, f64, String, u32)> = Vec::new();
             let mut far_kerb = None;
+            let across = junction_depth(net, &cars, dir);
             for ((lane_id, lane), ctl) in cars.iter().zip(&controls) {
                 if *ctl != Some(StopControl::TrafficLight) {
                     continue;
@@ -472,26 +480,45 @@ fn place_signals(
                     tls.clone(),
                     link_index,
                 );
-                if signal_heads != SignalHeads::NearAndFar {
-                    continue;
+                match signal_heads {
+                    SignalHeads::Near => continue,
+                    SignalHeads::NearAndFar => {
+                        // Where the head's connection enters the lane it leads to.
+                        let to = net.lane(c.to_lane);
+                        let pts = to.shape.points();
+                        let (Some(&a), Some(&b)) = (pts.first(), pts.get(1)) else {
+                            continue;
+                        };
+                        let out = (b - a).try_normalize(1e-9).unwrap_or(ldir);
+                        let at = a + out * 0.5;
+                        let back = lend - at;
+                        if back.norm() < 1.0 {
+                            continue;
+                        }
+                        let out_right = Vector2::new(out.y, -out.x);
+                        far_kerb.get_or_insert_with(|| {
+                            off_carriageway(
+                                ground,
+                                at + out_right * (to.width.0 / 2.0 + 0.7),
+                                out_right,
+                            )
+                        });
+                        // It faces the stop line it serves.
+                        far_heads.push((at, back.y.atan2(back.x), tls, link_index));
+                    }
+                    SignalHeads::NearAndOpposite => {
+                        let Some(d) = across else { continue };
+                        let at = lend + ldir * (d + 0.5);
+                        far_kerb.get_or_insert_with(|| {
+                            off_carriageway(
+                                ground,
+                                at + to_right * (lane.width.0 / 2.0 + 0.7),
+                                to_right,
+                            )
+                        });
+                        far_heads.push((at, facing, tls, link_index));
+                    }
                 }
-                let to = net.lane(c.to_lane);
-                let pts = to.shape.points();
-                let (Some(&a), Some(&b)) = (pts.first(), pts.get(1)) else {
-                    continue;
-                };
-                let out = (b - a).try_normalize(1e-9).unwrap_or(ldir);
-                let at = a + out * 0.5;
-                let back = lend - at;
-                if back.norm() < 1.0 {
-                    continue;
-                }
-                let out_right = Vector2::new(out.y, -out.x);
-                far_kerb.get_or_insert_with(|| {
-                    off_carriageway(ground, at + out_right * (to.width.0 / 2.0 + 0.7), out_right)
-                });
-                // It faces the stop line it serves.
-                far_heads.push((at, back.y.atan2(back.x), tls, link_index));
             }
             if let Some(kerb) = far_kerb {
                 let reach = far_heads
@@ -522,6 +549,24 @@ fn place_signals(
             ));
         }
     }
+}
+
+/// How far beyond the edge's stop line, along its direction `dir`, the junction's far
+/// side lies: the farthest start of a lane the edge's car lanes lead to, metres;
+/// `None` when none lies ahead (a U-turn only) or the net's shapes say more than a
+/// junction could span.
+fn junction_depth(net: &Net, cars: &[(LaneId, &Lane)], dir: Vector2) -> Option<f64> {
+    let d = cars
+        .iter()
+        .flat_map(|&(id, lane)| {
+            let (lend, _) = lane_end(lane);
+            net.outgoing(id).filter_map(move |c| {
+                let a = *net.lane(c.to_lane).shape.points().first()?;
+                Some((a - lend).dot(&dir))
+            })
+        })
+        .fold(f64::NEG_INFINITY, f64::max);
+    (3.0..=80.0).contains(&d).then_some(d)
 }
 
 /// The connection whose light a lane's head shows — its straight-on one, else its
