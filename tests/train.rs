@@ -199,6 +199,16 @@ fn train_resume_and_drive_with_the_model() {
     let out = agent.run_step(&input).unwrap();
     assert_eq!(out.waypoints.len(), 4);
     assert!(out.control.throttle.is_finite());
+    // What the heads read comes out with the control (recordings caption it).
+    let reading = out.heads.expect("a heads model's reading");
+    assert!(reading
+        .state
+        .light_stop
+        .is_some_and(|p| (0.0..=1.0).contains(&p)));
+    assert!(
+        reading.to_string().starts_with("heads: speed "),
+        "{reading}"
+    );
     let old = tmp.path().join("old");
     copy_without_labels(&data, &old);
     let out = heads_train(&old);

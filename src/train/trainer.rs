@@ -125,6 +125,13 @@ pub struct EpochRow {
     pub val_speed_acc: f64,
     #[serde(default = "nan", deserialize_with = "null_as_nan")]
     pub val_light_acc: f64,
+    /// The light head's share of "stop" validation labels it says stop for, and of
+    /// "clear" ones it says stop for (a false stop is a standstill at a green in
+    /// closed loop); NaN without the head or such labels.
+    #[serde(default = "nan", deserialize_with = "null_as_nan")]
+    pub val_light_recall: f64,
+    #[serde(default = "nan", deserialize_with = "null_as_nan")]
+    pub val_light_false_stop: f64,
 }
 
 fn nan() -> f64 {
@@ -278,6 +285,56 @@ struct BatchLoss {
     fde: f64,
     speed_correct: usize,
     light_correct: usize,
+    light: LightCounts,
+}
+
+/// The light head's calls against its labels.
+#[derive(Clone, Copy, Debug, Default)]
+struct LightCounts {
+    stops: usize,
+    stops_called: usize,
+    clears: usize,
+    clears_called_stop: usize,
+}
+
+impl LightCounts {
+    fn of(logits: &Tensor, labels: &Tensor) -> Result<LightCounts, TrainError> {
+        let called = logits.argmax(1)?.to_dtype(DType::U32)?.to_vec1::<u32>()?;
+        let truth = labels.to_dtype(DType::U32)?.to_vec1::<u32>()?;
+        let mut c = LightCounts::default();
+        for (&p, &t) in called.iter().zip(&truth) {
+            if t == 1 {
+                c.stops += 1;
+                c.stops_called += usize::from(p == 1);
+            } else {
+                c.clears += 1;
+                c.clears_called_stop += usize::from(p == 1);
+            }
+        }
+        Ok(c)
+    }
+
+    fn add(&mut self, o: LightCounts) {
+        self.stops += o.stops;
+        self.stops_called += o.stops_called;
+        self.clears += o.clears;
+        self.clears_called_stop += o.clears_called_stop;
+    }
+
+    /// (recall of stops, false-stop rate); NaN where there are no such labels.
+    fn rates(&self) -> (f64, f64) {
+        let r = |a: usize, n: usize| {
+            if n == 0 {
+                f64::NAN
+            } else {
+                a as f64 / n as f64
+            }
+        };
+        (
+            r(self.stops_called, self.stops),
+            r(self.clears_called_stop, self.clears),
+        )
+    }
 }
 
 /// The loss of a batch: the waypoint (or control) loss plus `head_weight` × the
@@ -292,7 +349,11 @@ fn loss_of(
     let (base, ade, fde, state) = waypoint_loss(model, b, mode, loss)?;
     let mut total = base;
     let (mut speed_correct, mut light_correct) = (0, 0);
+    let mut light = LightCounts::default();
     if let Some(state) = state {
+        if let (Some(logits), Some(labels)) = (&state.light, &b.light) {
+            light = LightCounts::of(logits, labels)?;
+        }
         for (logits, labels, correct) in [
             (&state.speed, &b.speed_class, &mut speed_correct),
             (&state.light, &b.light, &mut light_correct),
@@ -311,6 +372,7 @@ fn loss_of(
         fde,
         speed_correct,
         light_correct,
+        light,
     })
 }
 
@@ -511,6 +573,8 @@ pub fn train(
             seconds: start.elapsed().as_secs_f64(),
             val_speed_acc: val.speed_acc,
             val_light_acc: val.light_acc,
+            val_light_recall: val.light_recall,
+            val_light_false_stop: val.light_false_stop,
         };
         tracing::info!(
             "epoch {}/{}: train loss {:.4}, val loss {:.4}, ADE {:.3} m, FDE {:.3} m, {:.1} samples/s",
@@ -524,10 +588,12 @@ pub fn train(
         );
         if model_cfg.heads.any() {
             tracing::info!(
-                "epoch {}: validation accuracy speed {:.3}, light {:.3}",
+                "epoch {}: validation accuracy speed {:.3}, light {:.3} (stops called {:.3}, clears called stop {:.3})",
                 row.epoch,
                 row.val_speed_acc,
-                row.val_light_acc
+                row.val_light_acc,
+                row.val_light_recall,
+                row.val_light_false_stop
             );
         }
         save(out, model_cfg, &varmap)?;
@@ -578,6 +644,8 @@ struct Validation {
     fde: f64,
     speed_acc: f64,
     light_acc: f64,
+    light_recall: f64,
+    light_false_stop: f64,
 }
 
 fn validate(
@@ -593,7 +661,10 @@ fn validate(
         fde: 0.0,
         speed_acc: 0.0,
         light_acc: 0.0,
+        light_recall: f64::NAN,
+        light_false_stop: f64::NAN,
     };
+    let mut light = LightCounts::default();
     let device = Device::Cpu;
     let idx: Vec<usize> = (0..n).collect();
     for chunk in idx.chunks(cfg.batch_size.max(1)) {
@@ -607,7 +678,9 @@ fn validate(
         v.fde += l.fde;
         v.speed_acc += l.speed_correct as f64;
         v.light_acc += l.light_correct as f64;
+        light.add(l.light);
     }
+    let (light_recall, light_false_stop) = light.rates();
     let n = n as f64; // 0 gives NaN throughout
     let per = |x: f64, on: bool| if on { x / n } else { f64::NAN };
     Ok(Validation {
@@ -616,6 +689,8 @@ fn validate(
         fde: v.fde / n,
         speed_acc: per(v.speed_acc, !heads.speed_classes.is_empty()),
         light_acc: per(v.light_acc, heads.light),
+        light_recall,
+        light_false_stop,
     })
 }
 
@@ -664,4 +739,36 @@ fn write_metrics(out: &Path, rows: &[EpochRow]) -> Result<(), TrainError> {
     );
     let path = out.join("loss.png");
     std::fs::write(&path, png).map_err(io(&path))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn light_counts_split_calls_by_label() {
+        let dev = Device::Cpu;
+        // Calls: stop, clear, stop, clear; labels: stop, stop, clear, clear.
+        let logits = Tensor::from_vec(
+            vec![0.0f32, 2.0, 1.0, 0.0, -1.0, 3.0, 0.5, 0.1],
+            (4, 2),
+            &dev,
+        )
+        .unwrap();
+        let labels = Tensor::from_vec(vec![1u32, 1, 0, 0], 4, &dev).unwrap();
+        let mut c = LightCounts::of(&logits, &labels).unwrap();
+        assert_eq!(
+            (c.stops, c.stops_called, c.clears, c.clears_called_stop),
+            (2, 1, 2, 1)
+        );
+        c.add(
+            LightCounts::of(
+                &logits.narrow(0, 0, 1).unwrap(),
+                &labels.narrow(0, 0, 1).unwrap(),
+            )
+            .unwrap(),
+        );
+        assert_eq!(c.rates(), (2.0 / 3.0, 0.5));
+        assert!(LightCounts::default().rates().0.is_nan());
+    }
 }
