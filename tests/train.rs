@@ -159,6 +159,34 @@ fn train_resume_and_drive_with_the_model() {
     input.observation = None;
     assert!(fresh.run_step(&input).is_err());
 
+    // Exported for shipping: f16 weights, half the size, the rig and the training's
+    // settings beside them; it drives as the f32 model does, to f16's precision.
+    let shipped = tmp.path().join("shipped");
+    ok(tat_sumo()
+        .args(["model", "export", "--out"])
+        .arg(&shipped)
+        .arg(model.join("best")));
+    for f in ["config.json", "model.safetensors", "rig.json", "train.json"] {
+        assert!(shipped.join(f).is_file(), "{f} missing");
+    }
+    let size = |d: &Path| {
+        std::fs::metadata(d.join("model.safetensors"))
+            .unwrap()
+            .len() as f64
+    };
+    let ratio = size(&shipped) / size(&model);
+    assert!((0.45..0.55).contains(&ratio), "f16 / f32 size {ratio}");
+    let mut f16 = NeuralAgent::load(tat_sumo::agent::AgentKind::TatCt, &shipped, 1).unwrap();
+    let mut f32 =
+        NeuralAgent::load(tat_sumo::agent::AgentKind::TatCt, &model.join("best"), 1).unwrap();
+    f16.reset(&ctx);
+    f32.reset(&ctx);
+    input.observation = Some(&obs);
+    let (a, b) = (f16.run_step(&input).unwrap(), f32.run_step(&input).unwrap());
+    for (p, q) in a.waypoints.iter().zip(&b.waypoints) {
+        assert!((p - q).norm() < 0.05, "f16 {p:?}, f32 {q:?}");
+    }
+
     // The expert's labels are in every frame; a model with driving-state heads
     // trains on them and drives; on frames without them it is refused.
     let ds = tat_sumo::dataset::Dataset::open(&data).unwrap();
@@ -209,6 +237,41 @@ fn train_resume_and_drive_with_the_model() {
         reading.to_string().starts_with("heads: speed "),
         "{reading}"
     );
+    // Open-loop scores: none without a validation split; with every route held out,
+    // the heads' rates are shares.
+    let validate = || {
+        let mut c = tat_sumo();
+        c.args(["model", "validate", "--json", "--data"])
+            .arg(&data)
+            .arg("--")
+            .arg(&heads);
+        c.output().unwrap()
+    };
+    let out = validate();
+    assert!(!out.status.success());
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("no validation samples") && err.contains("train.json"),
+        "{err}"
+    );
+    let train_json = heads.join("train.json");
+    let mut settings: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&train_json).unwrap()).unwrap();
+    settings["samples"]["validation_share"] = 1.0.into();
+    std::fs::write(&train_json, settings.to_string()).unwrap();
+    let out = validate();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert!(v["samples"].as_u64().unwrap() > 0, "{v}");
+    assert!(v["ade"].as_f64().unwrap().is_finite(), "{v}");
+    for k in ["speed_acc", "light_acc", "light_false_stop"] {
+        let x = v[k].as_f64().unwrap_or(-1.0);
+        assert!((0.0..=1.0).contains(&x), "{k}: {v}");
+    }
     let old = tmp.path().join("old");
     copy_without_labels(&data, &old);
     let out = heads_train(&old);

@@ -5,7 +5,7 @@ use crate::model::ModelConfig;
 use crate::train::{train, TrainConfig, WaypointLoss};
 use anyhow::Context;
 use clap::Args;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 #[derive(Debug, Args)]
@@ -241,12 +241,67 @@ pub enum ModelCommand {
         #[arg(long)]
         f32: bool,
     },
+    /// Open-loop scores of a trained model on a dataset's validation split, its
+    /// samples made as its training made them (`train.json`): loss, ADE/FDE, and the
+    /// heads' accuracies with the light head's recall of stops and false stops.
+    Validate {
+        /// A model directory written by `tat-sumo train` (or its `best/`).
+        dir: PathBuf,
+        /// The datasets it was trained on (their validation routes are scored).
+        #[arg(long, required = true, num_args = 1..)]
+        data: Vec<PathBuf>,
+        /// At most this many validation samples (default: as many as its training
+        /// validated on).
+        #[arg(long, value_parser = super::at_least_one)]
+        max_samples: Option<usize>,
+        /// One JSON object instead of the table.
+        #[arg(long)]
+        json: bool,
+    },
 }
 
 pub fn model(args: ModelArgs) -> anyhow::Result<ExitCode> {
+    match args.command {
+        ModelCommand::Export { src, out, f32 } => export(&src, &out, f32),
+        ModelCommand::Validate {
+            dir,
+            data,
+            max_samples,
+            json,
+        } => {
+            let v = crate::train::validate_dir(&dir, &data, max_samples)
+                .with_context(|| format!("validating the model in {}", dir.display()))?;
+            if json {
+                println!("{}", serde_json::to_string(&v)?);
+            } else {
+                let pct = |x: f64| {
+                    if x.is_finite() {
+                        format!("{:.1} %", 100.0 * x)
+                    } else {
+                        "—".to_string()
+                    }
+                };
+                println!("{}: {} validation samples", dir.display(), v.samples);
+                println!(
+                    "  loss {:.4}, ADE {:.3} m, FDE {:.3} m",
+                    v.loss, v.ade, v.fde
+                );
+                println!(
+                    "  speed head accuracy {}; light head accuracy {}, stops called {}, clears called stop {}",
+                    pct(v.speed_acc),
+                    pct(v.light_acc),
+                    pct(v.light_recall),
+                    pct(v.light_false_stop)
+                );
+            }
+            Ok(ExitCode::SUCCESS)
+        }
+    }
+}
+
+fn export(src: &Path, out: &Path, f32: bool) -> anyhow::Result<ExitCode> {
     use crate::model::weights;
-    let ModelCommand::Export { src, out, f32 } = args.command;
-    let (model, varmap) = weights::load(&src, &candle_core::Device::Cpu)
+    let (model, varmap) = weights::load(src, &candle_core::Device::Cpu)
         .with_context(|| format!("reading the model in {}", src.display()))?;
     let rig_src = src.join(crate::sensors::RIG_FILE);
     anyhow::ensure!(
@@ -254,7 +309,7 @@ pub fn model(args: ModelArgs) -> anyhow::Result<ExitCode> {
         "{}: missing; a model directory needs the rig it was trained with",
         rig_src.display()
     );
-    std::fs::create_dir_all(&out).with_context(|| format!("creating {}", out.display()))?;
+    std::fs::create_dir_all(out).with_context(|| format!("creating {}", out.display()))?;
     weights::write_config(&out.join(weights::CONFIG_FILE), model.config())?;
     let dst = out.join(weights::WEIGHTS_FILE);
     if f32 {
@@ -265,6 +320,13 @@ pub fn model(args: ModelArgs) -> anyhow::Result<ExitCode> {
     let rig_dst = out.join(crate::sensors::RIG_FILE);
     std::fs::copy(&rig_src, &rig_dst)
         .with_context(|| format!("copying {} to {}", rig_src.display(), rig_dst.display()))?;
+    // The training's settings travel with it (`model validate` reads them); a `best/`
+    // folder has them in its parent.
+    if let Some(settings) = crate::train::settings_file(src) {
+        let dst = out.join("train.json");
+        std::fs::copy(&settings, &dst)
+            .with_context(|| format!("copying {} to {}", settings.display(), dst.display()))?;
+    }
     let bytes = std::fs::metadata(&dst).map(|m| m.len()).unwrap_or(0);
     println!(
         "{}: {} parameters, {:.1} MB of weights ({})",

@@ -6,4 +6,7 @@ pub mod samples;
 pub mod trainer;
 
 pub use samples::{Sample, SampleConfig, SampleSet, Split};
-pub use trainer::{finished_epochs, train, EpochRow, TrainConfig, TrainError, WaypointLoss};
+pub use trainer::{
+    finished_epochs, settings_file, train, validate_dir, EpochRow, TrainConfig, TrainError,
+    Validation, WaypointLoss,
+};

@@ -636,16 +636,73 @@ pub fn finished_epochs(out: &Path) -> Result<(usize, Vec<EpochRow>), TrainError>
     Ok((ckpt.epochs_done, ckpt.rows))
 }
 
-/// Validation loss, ADE, FDE and the heads' accuracies (NaN with no validation
+/// Validation loss, ADE and FDE (metres), the heads' accuracies, and the light
+/// head's recall of stops and false-stop rate on clears (NaN with no validation
 /// samples, or without the head).
-struct Validation {
-    loss: f64,
-    ade: f64,
-    fde: f64,
-    speed_acc: f64,
-    light_acc: f64,
-    light_recall: f64,
-    light_false_stop: f64,
+#[derive(Clone, Debug, Serialize)]
+pub struct Validation {
+    pub samples: usize,
+    pub loss: f64,
+    pub ade: f64,
+    pub fde: f64,
+    pub speed_acc: f64,
+    pub light_acc: f64,
+    pub light_recall: f64,
+    pub light_false_stop: f64,
+}
+
+/// The `train.json` of the model in `dir`: its own, or for a `best/` folder its
+/// run's.
+pub fn settings_file(dir: &Path) -> Option<PathBuf> {
+    let own = dir.join("train.json");
+    if own.is_file() {
+        return Some(own);
+    }
+    let run = dir.parent()?.join("train.json");
+    (dir.file_name()? == "best" && run.is_file()).then_some(run)
+}
+
+/// Open-loop scores of the trained model in `dir` (a `tat-sumo train` folder, or its
+/// `best/`) on the validation split of `data`, its samples made as its training made
+/// them (`train.json`: split, sizes, scene); at most `max_samples` of them, else as
+/// many as its training validated on.
+pub fn validate_dir(
+    dir: &Path,
+    data: &[PathBuf],
+    max_samples: Option<usize>,
+) -> Result<Validation, TrainError> {
+    let path = settings_file(dir).ok_or_else(|| {
+        TrainError::Bad(format!(
+            "{}: no train.json (the settings `tat-sumo train` writes; a best/ folder has its run's)",
+            dir.display()
+        ))
+    })?;
+    let text = std::fs::read_to_string(&path).map_err(io(&path))?;
+    let mut cfg: TrainConfig = serde_json::from_str(&text)
+        .map_err(|e| TrainError::Bad(format!("{}: {e}", path.display())))?;
+    if max_samples.is_some() {
+        cfg.max_val_samples = max_samples;
+    }
+    let (model, _) = crate::model::weights::load(dir, &Device::Cpu)?;
+    let set = SampleSet::open(data, Split::Validation, &cfg.samples)?;
+    if set.is_empty() {
+        return Err(TrainError::Bad(format!(
+            "no validation samples in {}: {} holds out a share of {} of the routes",
+            data.iter()
+                .map(|d| d.display().to_string())
+                .collect::<Vec<_>>()
+                .join(", "),
+            path.display(),
+            cfg.samples.validation_share
+        )));
+    }
+    if model.config().heads.any() && set.unlabelled() > 0 {
+        return Err(TrainError::Bad(format!(
+            "{} validation samples have no expert labels: the heads cannot be scored on them",
+            set.unlabelled()
+        )));
+    }
+    validate(&model, &set, &cfg)
 }
 
 fn validate(
@@ -656,6 +713,7 @@ fn validate(
     let n = set.len().min(cfg.max_val_samples.unwrap_or(usize::MAX));
     let heads = &model.config().heads;
     let mut v = Validation {
+        samples: n,
         loss: 0.0,
         ade: 0.0,
         fde: 0.0,
@@ -684,6 +742,7 @@ fn validate(
     let n = n as f64; // 0 gives NaN throughout
     let per = |x: f64, on: bool| if on { x / n } else { f64::NAN };
     Ok(Validation {
+        samples: v.samples,
         loss: v.loss / n,
         ade: v.ade / n,
         fde: v.fde / n,
