@@ -1089,7 +1089,10 @@ evaluation = "e"
         );
         assert!(md.contains(&line), "{line} in {md}");
         let e = exp.only_seeds(&[7]).unwrap_err();
-        assert!(e.contains("evaluation \"e\" drives none of them"), "{e}");
+        assert!(
+            e.contains("no evaluation drives any of them") && e.contains("\"e\" [0]"),
+            "{e}"
+        );
     }
 
     #[test]

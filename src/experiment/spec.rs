@@ -686,16 +686,23 @@ impl Experiment {
 
     /// Every evaluation cut down to those of its seeds that are in `seeds` (interim
     /// tables: the paired comparisons on the seeds done so far). An evaluation left
-    /// with none is an error naming it.
+    /// with none drives nothing (seed 1 of a file whose long routes have seed 0
+    /// only); none left with any is an error naming the seeds each drives.
     pub fn only_seeds(&mut self, seeds: &[u64]) -> Result<(), String> {
+        let all: Vec<String> = self
+            .spec
+            .evaluations
+            .iter()
+            .map(|e| format!("{:?} {:?}", e.name.get_ref(), e.seeds))
+            .collect();
         for e in &mut self.spec.evaluations {
             e.seeds.retain(|s| seeds.contains(s));
-            if e.seeds.is_empty() {
-                return Err(format!(
-                    "--seeds {seeds:?}: evaluation {:?} drives none of them",
-                    e.name.get_ref()
-                ));
-            }
+        }
+        if self.spec.evaluations.iter().all(|e| e.seeds.is_empty()) {
+            return Err(format!(
+                "--seeds {seeds:?}: no evaluation drives any of them (evaluation seeds: {})",
+                all.join(", ")
+            ));
         }
         self.interim_seeds = Some(seeds.to_vec());
         Ok(())
