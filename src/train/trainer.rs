@@ -173,6 +173,14 @@ pub enum TrainError {
     Lock(#[from] crate::dir_lock::LockError),
 }
 
+/// The dataset folders, for a message.
+fn joined(data: &[PathBuf]) -> String {
+    data.iter()
+        .map(|d| d.display().to_string())
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
 fn io(path: &Path) -> impl FnOnce(std::io::Error) -> TrainError + '_ {
     move |source| TrainError::Io {
         path: path.display().to_string(),
@@ -444,10 +452,7 @@ pub fn train(
     if train_set.is_empty() {
         return Err(TrainError::Bad(format!(
             "no training samples in {}",
-            data.iter()
-                .map(|d| d.display().to_string())
-                .collect::<Vec<_>>()
-                .join(", ")
+            joined(data)
         )));
     }
     tracing::info!(
@@ -460,10 +465,7 @@ pub fn train(
         return Err(TrainError::Bad(format!(
             "{unlabelled} samples of {} have no expert labels (logged before them): the \
              driving-state heads need data collected by this version of `tat-sumo collect`",
-            data.iter()
-                .map(|d| d.display().to_string())
-                .collect::<Vec<_>>()
-                .join(", ")
+            joined(data)
         )));
     }
     let device = Device::Cpu;
@@ -688,10 +690,7 @@ pub fn validate_dir(
     if set.is_empty() {
         return Err(TrainError::Bad(format!(
             "no validation samples in {}: {} holds out a share of {} of the routes",
-            data.iter()
-                .map(|d| d.display().to_string())
-                .collect::<Vec<_>>()
-                .join(", "),
+            joined(data),
             path.display(),
             cfg.samples.validation_share
         )));
