@@ -871,35 +871,46 @@ fn at_the_stop_line_only_a_far_side_head_is_in_view() {
 #[test]
 fn signal_poles_stand_off_the_carriageway() {
     // town06's interchanges put an outgoing ramp right beside an incoming one: the
-    // approach's kerb pole must not stand in the other ramp's lane.
-    let net = Net::from_file(root().join("sumo-nets/town06.net.xml")).expect("town06");
-    let scene = Scene::build(&net, &SceneConfig::default());
-    let poles: Vec<_> = scene
-        .solids
-        .iter()
-        .filter(|b| b.class == Class::Pole && b.z_range().0 < 0.01)
-        .collect();
-    assert!(poles.len() > 10, "{} poles", poles.len());
-    let car_lanes: Vec<_> = net
-        .lanes()
-        .iter()
-        .filter(|l| l.allows(tat_sumo::net::VClass::Passenger))
-        .collect();
-    for b in poles {
-        let p = Point2::new(b.center[0], b.center[1]);
-        let class = scene.ground.class_at(p.x, p.y);
-        assert!(
-            !matches!(class, Class::Road | Class::Marking),
-            "pole at {p:?} on {class:?}"
-        );
-        for l in &car_lanes {
-            let pr = l.shape.project(p);
-            assert!(
-                pr.distance >= l.width.0 / 2.0 + b.half[0],
-                "pole at {p:?} in lane {} ({:.2} m from its centre)",
-                l.id,
-                pr.distance
-            );
+    // approach's kerb pole must not stand in the other ramp's lane. Far-side heads
+    // bring poles of their own beyond each junction; across a T's stem it is a road.
+    for town in [
+        "town06", "town05", "town01", "town02", "town03", "town04", "town07", "town10",
+    ] {
+        let net = Net::from_file(root().join(format!("sumo-nets/{town}.net.xml"))).expect(town);
+        for heads in [
+            SignalHeads::Near,
+            SignalHeads::NearAndFar,
+            SignalHeads::NearAndOpposite,
+        ] {
+            let scene = Scene::build_with(&net, &SceneConfig::default(), heads);
+            let poles: Vec<_> = scene
+                .solids
+                .iter()
+                .filter(|b| b.class == Class::Pole && b.z_range().0 < 0.01)
+                .collect();
+            assert!(poles.len() > 4, "{town} {heads:?}: {} poles", poles.len());
+            let car_lanes: Vec<_> = net
+                .lanes()
+                .iter()
+                .filter(|l| l.allows(tat_sumo::net::VClass::Passenger))
+                .collect();
+            for b in poles {
+                let p = Point2::new(b.center[0], b.center[1]);
+                let class = scene.ground.class_at(p.x, p.y);
+                assert!(
+                    !matches!(class, Class::Road | Class::Marking),
+                    "{town} {heads:?}: pole at {p:?} on {class:?}"
+                );
+                for l in &car_lanes {
+                    let pr = l.shape.project(p);
+                    assert!(
+                        pr.distance >= l.width.0 / 2.0 + b.half[0],
+                        "{town} {heads:?}: pole at {p:?} in lane {} ({:.2} m from its centre)",
+                        l.id,
+                        pr.distance
+                    );
+                }
+            }
         }
     }
 }

@@ -417,11 +417,15 @@ fn lane_end(lane: &Lane) -> (Point2, Vector2) {
 /// way edges side by side, ramps at an interchange) or a bike lane; `p` itself when
 /// nothing clear is near.
 fn off_carriageway(g: &GroundMap, p: Point2, out: Vector2) -> Point2 {
+    clear_of_carriageway(g, p, out).unwrap_or(p)
+}
+
+/// [`off_carriageway`]'s point, `None` when nothing within 10 m is clear.
+fn clear_of_carriageway(g: &GroundMap, p: Point2, out: Vector2) -> Option<Point2> {
     let paved = |q: Point2| matches!(g.class_at(q.x, q.y), Class::Road | Class::Marking);
     (0..=40)
         .map(|k| p + out * (k as f64 * 0.25))
         .find(|&q| !paved(q) && !paved(q - out * 0.2))
-        .unwrap_or(p)
 }
 
 fn place_signals(
@@ -509,12 +513,13 @@ fn place_signals(
                     SignalHeads::NearAndOpposite => {
                         let Some(d) = across else { continue };
                         let at = lend + ldir * (d + 0.5);
+                        // Beside the head; where that is a crossing road (the stem
+                        // of a T), beyond it.
                         far_kerb.get_or_insert_with(|| {
-                            off_carriageway(
-                                ground,
-                                at + to_right * (lane.width.0 / 2.0 + 0.7),
-                                to_right,
-                            )
+                            let side = at + to_right * (lane.width.0 / 2.0 + 0.7);
+                            clear_of_carriageway(ground, side, to_right)
+                                .or_else(|| clear_of_carriageway(ground, side, ldir))
+                                .unwrap_or(side)
                         });
                         far_heads.push((at, facing, tls, link_index));
                     }
