@@ -184,9 +184,8 @@ pub fn dataset(args: DatasetArgs) -> anyhow::Result<ExitCode> {
             json,
         } => {
             let ds = Dataset::open(&dir)?;
-            let heads = signal_heads;
             let px = camera_px.map(|p| p.min(u32::MAX as usize) as u32);
-            let v = crate::dataset::lights::LampVisibility::of(&ds, every, heads, px)?;
+            let v = crate::dataset::lights::LampVisibility::of(&ds, every, signal_heads, px)?;
             if json {
                 println!("{}", serde_json::to_string(&v)?);
                 return Ok(ExitCode::SUCCESS);

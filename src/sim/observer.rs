@@ -3,6 +3,7 @@
 //! ([`FrameLogger`]) is fed from here, its file format is `dataset`'s; so is a
 //! recording ([`Recording`]), whose pictures and files are `draw`'s.
 
+use crate::agent::neural::Driver;
 use crate::agent::AgentOutput;
 use crate::control::Control;
 use crate::dataset::{Frame, FrameLogger, FRAME_EVERY_TICKS};
@@ -111,7 +112,7 @@ impl TickObserver for Recording {
         if let Some(o) = view.output {
             match &o.heads {
                 Some(h) => caption.extend(h.to_string().lines().map(str::to_string)),
-                None if o.fallback => caption.push("driver: creep".to_string()),
+                None if o.fallback => caption.push(format!("driver: {}", Driver::Creep)),
                 None => {}
             }
         }
