@@ -187,6 +187,72 @@ fn train_resume_and_drive_with_the_model() {
         assert!((p - q).norm() < 0.05, "f16 {p:?}, f32 {q:?}");
     }
 
+    // Fine-tuned from the shipped model (`--init`): at learning rate 0 every trained
+    // parameter stays the shipped one (the batch norms' running statistics move, as
+    // in any training epoch); train.json says where it started. Another architecture
+    // is refused by name.
+    let tuned = tmp.path().join("tuned");
+    let init_train = |decoder: &str| {
+        let mut c = tat_sumo();
+        c.args([
+            "train",
+            "--quiet",
+            "--epochs",
+            "1",
+            "--batch-size",
+            "4",
+            "--lr",
+            "0",
+        ])
+        .args(["--max-train-samples", "8", "--validation-share", "0"])
+        .args(["--decoder", decoder, "--init"])
+        .arg(&shipped)
+        .arg("--data")
+        .arg(&data)
+        .arg("--out")
+        .arg(&tuned);
+        c.output().unwrap()
+    };
+    let out = init_train("gru");
+    assert!(!out.status.success());
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("--init") && err.contains("is not the model being trained"),
+        "{err}"
+    );
+    let out = init_train("tat-ct");
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let weights = |d: &Path| {
+        candle_core::safetensors::load(d.join("model.safetensors"), &candle_core::Device::Cpu)
+            .unwrap()
+    };
+    let (from, after) = (weights(&shipped), weights(&tuned));
+    let mut compared = 0;
+    for (name, t) in &from {
+        if name.contains("running_") || name.ends_with("num_batches_tracked") {
+            continue;
+        }
+        let a = t
+            .to_dtype(candle_core::DType::F32)
+            .unwrap()
+            .flatten_all()
+            .unwrap();
+        let b = after[name].flatten_all().unwrap();
+        assert_eq!(
+            a.to_vec1::<f32>().unwrap(),
+            b.to_vec1::<f32>().unwrap(),
+            "{name}"
+        );
+        compared += 1;
+    }
+    assert!(compared > 100, "{compared} tensors");
+    let settings = std::fs::read_to_string(tuned.join("train.json")).unwrap();
+    assert!(settings.contains("\"init\""), "{settings}");
+
     // The expert's labels are in every frame; a model with driving-state heads
     // trains on them and drives; on frames without them it is refused.
     let ds = tat_sumo::dataset::Dataset::open(&data).unwrap();

@@ -77,6 +77,10 @@ pub struct TrainArgs {
     /// drives seeing the same.
     #[arg(long, value_enum)]
     pub signal_heads: Option<crate::sensors::scene::SignalHeads>,
+    /// Start from a trained model directory's weights (fine-tuning; e.g. a DAgger round
+    /// from the model that drove it). Its architecture must be the one these flags give.
+    #[arg(long)]
+    pub init: Option<PathBuf>,
     /// Continue from OUT/checkpoint.json.
     #[arg(long)]
     pub resume: bool,
@@ -150,6 +154,7 @@ pub(crate) fn resolve(args: &TrainArgs) -> anyhow::Result<(ModelConfig, TrainCon
     cfg.max_train_samples = args.max_train_samples;
     cfg.max_val_samples = args.max_val_samples;
     cfg.head_loss_weight = args.head_loss_weight;
+    cfg.init = args.init.clone();
     anyhow::ensure!(
         (0.0..1.0).contains(&args.validation_share),
         "--validation-share {}: expected a share in [0, 1)",

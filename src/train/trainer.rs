@@ -58,6 +58,12 @@ pub struct TrainConfig {
     /// (models with [`crate::model::config::HeadsConfig`] heads).
     #[serde(default = "one")]
     pub head_loss_weight: f64,
+    /// Start from this trained model's weights instead of the seed's initialisation
+    /// (fine-tuning, as a DAgger round refines the policy that drove); its
+    /// `config.json` must be the model's. A resumed run continues from its own
+    /// checkpoint instead.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub init: Option<PathBuf>,
 }
 
 fn one() -> f64 {
@@ -89,6 +95,7 @@ impl TrainConfig {
             max_train_samples: None,
             max_val_samples: None,
             head_loss_weight: 1.0,
+            init: None,
         }
     }
 
@@ -482,6 +489,9 @@ pub fn train(
             .map_err(|e| TrainError::Bad(format!("{}: {e}", ckpt_path.display())))?;
         load_weights(&out.join("model.safetensors"), &varmap)?;
         tracing::info!(epochs_done = ckpt.epochs_done, "resuming");
+    } else if let Some(dir) = &cfg.init {
+        load_init(dir, model_cfg, &varmap)?;
+        tracing::info!(init = %dir.display(), "starting from a trained model's weights");
     }
     let json = serde_json::to_string_pretty(cfg).map_err(|e| TrainError::Bad(e.to_string()))?;
     std::fs::write(out.join("train.json"), json + "\n").map_err(io(out))?;
@@ -622,6 +632,27 @@ pub fn train(
             .map_err(io(&ckpt_path))?;
     }
     Ok(ckpt.rows)
+}
+
+/// Sets `varmap` to the weights of the model in `dir` (`--init`), whose config must be
+/// `model_cfg`: a fine-tune of another architecture would fail on the first missing
+/// tensor, and this names the cause instead.
+fn load_init(
+    dir: &Path,
+    model_cfg: &ModelConfig,
+    varmap: &candle_nn::VarMap,
+) -> Result<(), TrainError> {
+    use crate::model::weights::{read_config, CONFIG_FILE, WEIGHTS_FILE};
+    let init_cfg = read_config(&dir.join(CONFIG_FILE))?;
+    if &init_cfg != model_cfg {
+        return Err(TrainError::Bad(format!(
+            "--init {}: its config.json is not the model being trained (decoder, backbone, \
+             sizes and heads must be the same; train with the flags it was trained with)",
+            dir.display()
+        )));
+    }
+    load_weights(&dir.join(WEIGHTS_FILE), varmap)?;
+    Ok(())
 }
 
 /// How far a run in `out` got: its `checkpoint.json`'s finished epochs (what
