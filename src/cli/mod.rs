@@ -3,6 +3,7 @@
 
 pub mod bench;
 pub mod collect;
+pub mod compare;
 pub mod dataset;
 pub mod drive;
 pub mod eval;
@@ -32,6 +33,8 @@ pub enum Command {
     Eval(eval::EvalArgs),
     /// Join shard outputs into one results.json.
     Merge(eval::MergeArgs),
+    /// Two agents' evaluations paired by route and seed: means, differences, 95 % intervals.
+    Compare(compare::CompareArgs),
     /// Run scenario files with expected outcomes; exit 1 on any failed expectation.
     Regress(regress::RegressArgs),
     /// The expert drives route files; its frames are logged for training.
@@ -75,6 +78,7 @@ pub fn run(cli: Cli) -> anyhow::Result<ExitCode> {
         Command::Run(args) => run::run(args),
         Command::Eval(args) => eval::eval(args),
         Command::Merge(args) => eval::merge_dirs(args),
+        Command::Compare(args) => compare::run(args),
         Command::Regress(args) => regress::regress(args),
         Command::Collect(args) => collect::collect(args),
         Command::Dataset(args) => dataset::dataset(args),

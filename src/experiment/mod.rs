@@ -9,10 +9,12 @@
 //!   evaluations' folders; folders made from other settings are refused.
 //! - [`stats`]: the seeded bootstrap over route × seed, paired differences, verdicts.
 //! - [`report`]: the tables (`tables.md`, `tables.json`) from the results folders.
+//! - [`compare`]: any two agents' `eval` folders, paired (`tat-sumo compare`).
 //!
 //! The commands themselves run in `cli::experiment`, through `train` and `eval`'s own
 //! code, so an experiment's runs are exactly what its printed commands make.
 
+pub mod compare;
 pub mod report;
 pub mod spec;
 pub mod state;

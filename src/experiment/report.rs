@@ -59,7 +59,7 @@ impl Drive {
     }
 
     /// Infractions of `kind` on this drive, driven any distance or none.
-    fn raw_count(&self, kind: InfractionKind) -> f64 {
+    pub(super) fn raw_count(&self, kind: InfractionKind) -> f64 {
         let i = InfractionKind::ALL
             .iter()
             .position(|a| *a == kind)
@@ -101,7 +101,7 @@ impl Cell {
         self.seeds_done == self.seeds
     }
 
-    fn metric(&self, m: Metric, resamples: usize, seed: u64) -> Option<Estimate> {
+    pub(super) fn metric(&self, m: Metric, resamples: usize, seed: u64) -> Option<Estimate> {
         if !self.complete() {
             return None;
         }
@@ -120,7 +120,12 @@ impl Cell {
 
 impl Cell {
     /// The mean count of `kind` per record (route × seed), every record counted.
-    fn per_route(&self, kind: InfractionKind, resamples: usize, seed: u64) -> Option<Estimate> {
+    pub(super) fn per_route(
+        &self,
+        kind: InfractionKind,
+        resamples: usize,
+        seed: u64,
+    ) -> Option<Estimate> {
         if !self.complete() {
             return None;
         }
@@ -701,7 +706,7 @@ impl Report {
 
 /// The paired difference of two complete cells; their records must be the same
 /// (route, seed) pairs.
-fn paired(
+pub(super) fn paired(
     a: &Cell,
     b: &Cell,
     metric: Metric,
@@ -803,14 +808,20 @@ fn measured(
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
     use crate::eval::provenance::{Provenance, FORMAT};
     use crate::score::{Infractions, RouteMeta, RouteStatus, Scores};
     use crate::units::{Fraction, Percent};
     use std::path::Path;
 
-    fn record(index: usize, route: &str, ds: f64, rc: f64, vehicles: usize) -> RouteRecord {
+    pub(crate) fn record(
+        index: usize,
+        route: &str,
+        ds: f64,
+        rc: f64,
+        vehicles: usize,
+    ) -> RouteRecord {
         let infractions = Infractions::<Vec<String>> {
             collisions_vehicle: vec!["hit".into(); vehicles],
             ..Default::default()
@@ -835,7 +846,13 @@ mod tests {
     }
 
     /// One seed's results folder: `records` of a file of `total` routes.
-    fn write(dir: &Path, seed: u64, records: Vec<RouteRecord>, total: usize, routes: &str) {
+    pub(crate) fn write(
+        dir: &Path,
+        seed: u64,
+        records: Vec<RouteRecord>,
+        total: usize,
+        routes: &str,
+    ) {
         let mut r = Results::new(total);
         for rec in records {
             r.upsert(rec);
