@@ -63,7 +63,8 @@ struct Plan<'a> {
     /// The model whose run it drives: itself, or the one its `weights` names.
     trained: &'a ModelSpec,
     model: ModelConfig,
-    train: TrainConfig,
+    /// `None` for a trained model from outside the experiment (`dir`).
+    train: Option<TrainConfig>,
 }
 
 impl Plan<'_> {
@@ -87,6 +88,23 @@ struct Tally {
     eval_resumed: usize,
     eval_done: usize,
     waiting: usize,
+}
+
+/// A trained model from outside the experiment (`dir`) is done when its files are
+/// there; a missing one is an error, not a training to wait for.
+fn trained_dir_state(dir: &std::path::Path) -> anyhow::Result<RunState> {
+    let files = [
+        crate::model::weights::CONFIG_FILE,
+        crate::model::weights::WEIGHTS_FILE,
+        crate::sensors::RIG_FILE,
+    ];
+    if let Some(f) = files.iter().find(|f| !dir.join(f).is_file()) {
+        anyhow::bail!(
+            "{}: no {f} (expected a trained model directory)",
+            dir.display()
+        );
+    }
+    Ok(RunState::Done { epochs: 0 })
 }
 
 fn parse(argv: &[OsString]) -> Result<Command, clap::Error> {
@@ -160,15 +178,31 @@ pub fn run(args: ExperimentArgs) -> anyhow::Result<ExitCode> {
         let trained = exp
             .model(exp.trained_as(m.name.get_ref()))
             .expect("the file's weights were checked");
-        let targs = parse_train(&exp, trained)?;
-        let (model, train) = super::train::resolve(&targs).with_context(|| {
-            format!(
-                "{}: model {:?}: `{}`",
-                exp.path.display(),
-                trained.name.get_ref(),
-                shell_line("tat-sumo", &exp.train_args(trained))
-            )
-        })?;
+        let (model, train) = if trained.dir.is_some() {
+            let dir = exp.model_dir(trained.name.get_ref());
+            let config =
+                crate::model::weights::read_config(&dir.join(crate::model::weights::CONFIG_FILE))
+                    .with_context(|| {
+                    format!(
+                        "{}: model {:?}: dir {}",
+                        exp.path.display(),
+                        trained.name.get_ref(),
+                        dir.display()
+                    )
+                })?;
+            (config, None)
+        } else {
+            let targs = parse_train(&exp, trained)?;
+            let (model, train) = super::train::resolve(&targs).with_context(|| {
+                format!(
+                    "{}: model {:?}: `{}`",
+                    exp.path.display(),
+                    trained.name.get_ref(),
+                    shell_line("tat-sumo", &exp.train_args(trained))
+                )
+            })?;
+            (model, Some(train))
+        };
         plans.push(Plan {
             spec: m,
             trained,
@@ -192,14 +226,17 @@ pub fn run(args: ExperimentArgs) -> anyhow::Result<ExitCode> {
     if stage(Stage::Train) {
         for p in plans.iter().filter(|p| selected(p.name())) {
             let name = p.name();
-            if p.run() != name {
+            let Some(train) = p.train.as_ref().filter(|_| p.run() == name) else {
                 println!(
-                    "train {name}: trains nothing (it drives {}'s weights)",
-                    p.run()
+                    "train {name}: trains nothing (it drives {})",
+                    match &p.trained.dir {
+                        Some(d) => d.get_ref().display().to_string(),
+                        None => format!("{}'s weights", p.run()),
+                    }
                 );
                 continue;
-            }
-            let state = run_state(&exp.run_dir(name), &exp.model_dir(name), &p.model, &p.train)?;
+            };
+            let state = run_state(&exp.run_dir(name), &exp.model_dir(name), &p.model, train)?;
             let line = shell_line("tat-sumo", &exp.train_args(p.spec));
             match state {
                 RunState::Done { epochs } => {
@@ -242,12 +279,12 @@ pub fn run(args: ExperimentArgs) -> anyhow::Result<ExitCode> {
                     .iter()
                     .find(|p| p.name() == name)
                     .expect("a plan per model");
-                let state = run_state(
-                    &exp.run_dir(p.run()),
-                    &exp.model_dir(name),
-                    &p.model,
-                    &p.train,
-                )?;
+                let state = match &p.train {
+                    Some(train) => {
+                        run_state(&exp.run_dir(p.run()), &exp.model_dir(name), &p.model, train)?
+                    }
+                    None => trained_dir_state(&exp.model_dir(name))?,
+                };
                 if !matches!(state, RunState::Done { .. }) {
                     println!("eval {ename} {name}: waiting for its training ({state})");
                     tally.waiting += e.seeds.len();

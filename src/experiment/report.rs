@@ -373,7 +373,7 @@ impl Report {
             claims.push(result);
         }
         let mut runs = Vec::new();
-        for m in exp.spec.models.iter().filter(|m| m.weights.is_none()) {
+        for m in exp.spec.models.iter().filter(|m| m.trains()) {
             let (done, rows) = crate::train::finished_epochs(&exp.run_dir(m.name.get_ref()))?;
             runs.push(RunSummary {
                 model: m.name.get_ref().clone(),
@@ -574,10 +574,11 @@ impl Report {
                 ),
                 _ => "—".into(),
             });
-            cells.push(match &spec.weights {
+            cells.push(match (&spec.weights, &spec.dir) {
                 // A row on another's weights costs no training of its own.
-                Some(w) => format!("0 ({}'s weights)", w.get_ref()),
-                None => self
+                (Some(w), _) => format!("0 ({}'s weights)", w.get_ref()),
+                (None, Some(d)) => format!("0 ({})", d.get_ref().display()),
+                (None, None) => self
                     .runs
                     .iter()
                     .find(|r| r.model == *m.get_ref())
@@ -665,7 +666,7 @@ impl Report {
             exp.spec.root.display()
         );
         s.push_str("```sh\n");
-        for m in exp.spec.models.iter().filter(|m| m.weights.is_none()) {
+        for m in exp.spec.models.iter().filter(|m| m.trains()) {
             s.push_str(&shell_line("tat-sumo", &exp.train_args(m)));
             s.push('\n');
         }

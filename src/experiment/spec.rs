@@ -133,6 +133,11 @@ pub struct ModelSpec {
     /// nothing itself (no `train` flags), its `eval` flags make the difference.
     #[serde(default)]
     pub weights: Option<Spanned<String>>,
+    /// A trained model directory from outside the experiment (a shipped model,
+    /// `models/tat-ct`), evaluated as it is: the row trains nothing, and rows that
+    /// fine-tune from it (`train --init`) are compared with it on the same routes.
+    #[serde(default)]
+    pub dir: Option<Spanned<PathBuf>>,
     /// `eval` flags of this row alone (`--heads gate`, `--no-creep`), after the
     /// evaluation's.
     #[serde(default)]
@@ -140,6 +145,13 @@ pub struct ModelSpec {
     /// The paper's numbers, by evaluation name.
     #[serde(default)]
     pub paper: BTreeMap<String, PaperNumbers>,
+}
+
+impl ModelSpec {
+    /// Whether this row trains (neither `weights` of another row nor a `dir`).
+    pub fn trains(&self) -> bool {
+        self.weights.is_none() && self.dir.is_none()
+    }
 }
 
 /// What the paper reports for a model on one evaluation: DS, RC, IS and infractions
@@ -502,8 +514,25 @@ impl Experiment {
             }
         };
         for m in &s.models {
+            let Some(d) = &m.dir else { continue };
+            if !m.train.is_empty() || !m.data.is_empty() || m.weights.is_some() {
+                return Err(at(
+                    d.span(),
+                    "[[models]]",
+                    "dir",
+                    Problem::Invalid {
+                        expected: "a trained model alone: no `train` flags, `data` or `weights` \
+                                   beside it"
+                            .into(),
+                        found: format!("dir = {:?} with them", d.get_ref()),
+                    },
+                ));
+            }
+        }
+        for m in &s.models {
             let Some(w) = &m.weights else { continue };
             model_ref(w, "[[models]]", "weights")?;
+            // A model that trains, or a trained one from outside (`dir`).
             let trains = self.model(w.get_ref()).is_some_and(|t| t.weights.is_none());
             if !trains || !m.train.is_empty() || !m.data.is_empty() {
                 return Err(at(
@@ -765,9 +794,13 @@ impl Experiment {
             .map_or(model, |w| w.get_ref().as_str())
     }
 
-    /// The model folder its evaluations load (that of the run it drives).
+    /// The model folder its evaluations load (that of the run it drives, or its `dir`).
     pub fn model_dir(&self, model: &str) -> PathBuf {
-        let run = self.run_dir(self.trained_as(model));
+        let trained = self.trained_as(model);
+        if let Some(d) = self.model(trained).and_then(|m| m.dir.as_ref()) {
+            return self.resolve(d.get_ref());
+        }
+        let run = self.run_dir(trained);
         match self.spec.budget.checkpoint {
             CheckpointChoice::Best => run.join("best"),
             CheckpointChoice::Last => run,
@@ -1009,6 +1042,62 @@ evaluation = "short"
         assert_eq!(
             shell_line("t", &["a b".into(), "it's".into(), "x=1".into()]),
             "t 'a b' 'it'\\''s' x=1"
+        );
+    }
+
+    /// The repository's other experiment files read, and every row's command resolves
+    /// to a folder in the repository or under its `out`.
+    #[test]
+    fn the_levers_experiments_read() {
+        let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+        for name in ["agent.toml", "finetune.toml"] {
+            let exp = Experiment::read(&root.join("experiments").join(name)).unwrap();
+            assert!(exp.spec.models.len() >= 3, "{name}");
+            for m in &exp.spec.models {
+                if let Some(d) = &m.dir {
+                    assert!(
+                        root.join(d.get_ref()).join("config.json").is_file(),
+                        "{name}: {d:?}"
+                    );
+                }
+            }
+        }
+    }
+
+    /// A trained model from outside (a shipped one): no training, its folder as it is,
+    /// and rows on its weights drive it too; train flags beside it are refused.
+    #[test]
+    fn a_row_on_a_trained_model_from_outside() {
+        let text = SMALL.replace(
+            "[[evaluations]]",
+            "[[models]]\nname = \"shipped\"\nrow = \"Shipped\"\ndir = \"models/./tat-ct\"\n\
+             [[models]]\nname = \"shipped-no-creep\"\nrow = \"Shipped, no creep\"\nweights = \"shipped\"\neval = [\"--no-creep\"]\n[[evaluations]]",
+        );
+        let exp = read(&text).unwrap();
+        let m = exp.model("shipped").unwrap();
+        assert!(!m.trains() && exp.model("a").unwrap().trains());
+        assert_eq!(exp.model_dir("shipped"), PathBuf::from("models/tat-ct"));
+        assert_eq!(
+            exp.model_dir("shipped-no-creep"),
+            PathBuf::from("models/tat-ct")
+        );
+        let e = exp.evaluation("short").unwrap();
+        assert_eq!(
+            shell_line(
+                "tat-sumo",
+                &exp.eval_args(e, "shipped-no-creep", "tat-ct", 0)
+            ),
+            "tat-sumo eval --routes routes/r.xml --seed 0 --jobs 1 --agent tat-ct --model \
+             models/tat-ct --out out/x/evals/short/shipped-no-creep/seed-0 --no-creep"
+        );
+        let e = read(&text.replace(
+            "dir = \"models/./tat-ct\"",
+            "dir = \"models/tat-ct\"\ntrain = [\"--heads\"]",
+        ))
+        .unwrap_err();
+        assert!(
+            e.contains("attribute \"dir\"") && e.contains("no `train` flags"),
+            "{e}"
         );
     }
 
