@@ -58,7 +58,8 @@ class Expert(BuiltinAgent):
 
 
 class TAT(BuiltinAgent):
-    """TAT-CT: the shipped model (``models/tat-ct``) or the model folder ``model``."""
+    """TAT: the shipped default (``models/tat``, TAT-CT fine-tuned with a DAgger round)
+    or the TAT-CT model folder ``model`` (the paper's: ``models/tat-ct``)."""
 
     def __init__(self, model=None, creep=True):
         super().__init__("tat" if model is None else "tat-ct", model, creep)

@@ -16,9 +16,10 @@ pub const MODEL_EVERY_TICKS: u64 = 2;
 pub enum AgentKind {
     /// The privileged rule-based expert.
     Expert,
-    /// The shipped TAT-CT (`models/tat-ct`), the default neural agent.
+    /// The shipped TAT agent (`models/tat`), the default: TAT-CT fine-tuned on a round
+    /// of its own states with the expert's labels (DAgger; `models/README.md`).
     Tat,
-    /// A TAT-CT model.
+    /// A TAT-CT model; without `--model`, the paper's (`models/tat-ct`).
     TatCt,
     /// A TAT-RT model (auto-regressive decoder).
     TatRt,
@@ -49,15 +50,13 @@ impl AgentKind {
         self != AgentKind::Expert
     }
 
-    /// Where its model lives unless one is named: `models/<name>`, `tat` meaning
-    /// `models/tat-ct`. `None` for the expert.
+    /// Where its model lives unless one is named: `models/<name>`. `None` for the
+    /// expert.
     pub fn default_model_dir(self) -> Option<PathBuf> {
-        let dir = match self {
-            AgentKind::Expert => return None,
-            AgentKind::Tat => "tat-ct",
-            k => k.name(),
-        };
-        Some(crate::provision::project_root().join("models").join(dir))
+        if self == AgentKind::Expert {
+            return None;
+        }
+        Some(crate::provision::project_root().join("models").join(self.name()))
     }
 }
 
@@ -148,7 +147,7 @@ mod tests {
     use clap::ValueEnum;
 
     #[test]
-    fn names_are_the_command_lines_and_tat_is_the_shipped_tat_ct() {
+    fn names_are_the_command_lines_and_the_shipped_models_their_folders() {
         for k in AgentKind::value_variants() {
             let parsed = AgentKind::from_str(k.name(), false).unwrap();
             assert_eq!(parsed, *k);
@@ -156,7 +155,10 @@ mod tests {
         assert!(AgentKind::Tat
             .default_model_dir()
             .unwrap()
-            .ends_with("models/tat-ct"));
+            .ends_with("models/tat"));
+        // The paper's TAT-CT stays shipped, by its name.
+        let paper = AgentKind::TatCt.default_model_dir().unwrap();
+        assert!(paper.ends_with("models/tat-ct") && paper.join("config.json").is_file());
         assert!(AgentKind::Gru
             .default_model_dir()
             .unwrap()

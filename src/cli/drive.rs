@@ -12,9 +12,10 @@ use std::path::{Path, PathBuf};
 /// The agent of `run` and `eval`.
 #[derive(Debug, Args)]
 pub struct AgentArgs {
-    /// The agent: a trained model — `tat` (the shipped TAT-CT, `models/tat-ct`),
-    /// `tat-ct`, `tat-rt`, `tet`, `gru` (the shipped GRU baseline, `models/gru`),
-    /// `cilrs` — or `expert` (the privileged rule-based driver).
+    /// The agent: a trained model — `tat` (the shipped default, `models/tat`: TAT-CT
+    /// fine-tuned with a DAgger round), `tat-ct` (the paper's, `models/tat-ct`),
+    /// `tat-rt`, `tet`, `gru` (the shipped GRU baseline, `models/gru`), `cilrs` — or
+    /// `expert` (the privileged rule-based driver).
     #[arg(long, value_enum, default_value_t = AgentKind::Tat)]
     pub agent: AgentKind,
     /// The model directory of a neural agent (default: `models/<agent>`).
