@@ -56,7 +56,11 @@ impl AgentKind {
         if self == AgentKind::Expert {
             return None;
         }
-        Some(crate::provision::project_root().join("models").join(self.name()))
+        Some(
+            crate::provision::project_root()
+                .join("models")
+                .join(self.name()),
+        )
     }
 }
 
