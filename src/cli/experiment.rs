@@ -9,7 +9,7 @@ use super::train::TrainArgs;
 use super::{Cli, Command};
 use crate::experiment::spec::{shell_line, ModelSpec};
 use crate::experiment::{
-    agent_for, eval_state, run_state, EvalState, Experiment, Report, RunState,
+    agent_for, eval_state, run_state, trained_dir_state, EvalState, Experiment, Report, RunState,
 };
 use crate::model::ModelConfig;
 use crate::train::TrainConfig;
@@ -88,23 +88,6 @@ struct Tally {
     eval_resumed: usize,
     eval_done: usize,
     waiting: usize,
-}
-
-/// A trained model from outside the experiment (`dir`) is done when its files are
-/// there; a missing one is an error, not a training to wait for.
-fn trained_dir_state(dir: &std::path::Path) -> anyhow::Result<RunState> {
-    let files = [
-        crate::model::weights::CONFIG_FILE,
-        crate::model::weights::WEIGHTS_FILE,
-        crate::sensors::RIG_FILE,
-    ];
-    if let Some(f) = files.iter().find(|f| !dir.join(f).is_file()) {
-        anyhow::bail!(
-            "{}: no {f} (expected a trained model directory)",
-            dir.display()
-        );
-    }
-    Ok(RunState::Done { epochs: 0 })
 }
 
 fn parse(argv: &[OsString]) -> Result<Command, clap::Error> {

@@ -22,7 +22,7 @@ pub mod stats;
 
 pub use report::Report;
 pub use spec::{Experiment, Metric};
-pub use state::{eval_state, run_state, EvalState, RunState};
+pub use state::{eval_state, run_state, trained_dir_state, EvalState, RunState};
 
 use crate::agent::AgentKind;
 use crate::model::DecoderKind;
@@ -86,6 +86,8 @@ pub enum ExperimentError {
     },
     #[error("{what}")]
     Unpaired { what: String },
+    #[error("{}: no {file} (expected a trained model directory)", dir.display())]
+    NotAModel { dir: PathBuf, file: &'static str },
     #[error(transparent)]
     Train(#[from] crate::train::TrainError),
     #[error(transparent)]

@@ -1045,8 +1045,8 @@ evaluation = "short"
         );
     }
 
-    /// The repository's other experiment files read, and every row's command resolves
-    /// to a folder in the repository or under its `out`.
+    /// The repository's other experiment files read, and their `dir` rows name shipped
+    /// models.
     #[test]
     fn the_levers_experiments_read() {
         let root = Path::new(env!("CARGO_MANIFEST_DIR"));

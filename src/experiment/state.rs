@@ -60,14 +60,9 @@ pub fn run_state(
         }
     }
     let (epochs_done, _) = crate::train::finished_epochs(dir)?;
-    let weights = [
-        crate::model::weights::CONFIG_FILE,
-        crate::model::weights::WEIGHTS_FILE,
-        crate::sensors::RIG_FILE,
-    ];
     Ok(if epochs_done == 0 {
         RunState::Missing
-    } else if epochs_done >= train.epochs && weights.iter().all(|f| model_dir.join(f).is_file()) {
+    } else if epochs_done >= train.epochs && missing_model_file(model_dir).is_none() {
         RunState::Done {
             epochs: epochs_done,
         }
@@ -77,6 +72,29 @@ pub fn run_state(
             epochs: train.epochs,
         }
     })
+}
+
+/// The files an evaluation loads from a model folder.
+const MODEL_FILES: [&str; 3] = [
+    crate::model::weights::CONFIG_FILE,
+    crate::model::weights::WEIGHTS_FILE,
+    crate::sensors::RIG_FILE,
+];
+
+fn missing_model_file(dir: &Path) -> Option<&'static str> {
+    MODEL_FILES.into_iter().find(|f| !dir.join(f).is_file())
+}
+
+/// A trained model from outside the experiment (a row's `dir`) is done when its files
+/// are there; a missing one is an error, not a training to wait for.
+pub fn trained_dir_state(dir: &Path) -> Result<RunState, ExperimentError> {
+    match missing_model_file(dir) {
+        Some(file) => Err(ExperimentError::NotAModel {
+            dir: dir.to_path_buf(),
+            file,
+        }),
+        None => Ok(RunState::Done { epochs: 0 }),
+    }
 }
 
 fn read_json<T: serde::de::DeserializeOwned>(path: &Path) -> Result<Option<T>, ExperimentError> {
