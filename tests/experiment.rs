@@ -1,7 +1,8 @@
 //! `tat-sumo experiment` end to end in real SUMO: two tiny models (a `--config` file
 //! shrinks the compact preset) trained on the expert's frames of two short routes,
 //! each driven over both routes, the tables written from the records; a half-done
-//! training resumed; a second invocation trains and drives nothing.
+//! training resumed; a second invocation trains and drives nothing; and on a machine
+//! that kept only the archive (no runs, evaluations or data), the same tables again.
 
 use crate::util::root;
 use std::path::Path;
@@ -46,6 +47,7 @@ const TINY: &str = "[image]\nheight = 64\nwidth = 64\n[lidar]\nheight = 64\nwidt
 
 const EXPERIMENT: &str = r#"
 out = "out"
+archive = "records"
 title = "Tiny"
 [budget]
 data = ["data"]
@@ -255,4 +257,47 @@ fn a_tiny_experiment_trains_drives_writes_tables_resumes_and_then_skips_everythi
         std::fs::read_to_string(dir.join("out/tables.md")).unwrap(),
         md
     );
+    assert!(out.contains("0 records kept now"), "{out}");
+
+    // The archive holds each evaluation's two files and each training's record.
+    for model in ["tat", "gru"] {
+        let kept = dir.join(format!("records/evals/street/{model}/seed-0"));
+        assert_eq!(
+            std::fs::read(kept.join("results.json")).unwrap(),
+            std::fs::read(dir.join(format!("out/evals/street/{model}/seed-0/results.json")))
+                .unwrap()
+        );
+        assert!(kept.join("provenance.json").is_file());
+        assert!(!kept.join("route_0.png").exists());
+        let run = json(&dir.join(format!("records/runs/{model}.json")));
+        assert_eq!(run["epochs"].as_array().unwrap().len(), 2);
+        assert_eq!(
+            run["model_sha256"],
+            json(&dir.join(format!("out/evals/street/{model}/seed-0/provenance.json")))
+                ["model_sha256"]
+        );
+    }
+
+    // A new machine with the archive alone: no runs, no evaluations, no data. Nothing
+    // trains (it could not), nothing drives, and the tables are the same.
+    std::fs::remove_dir_all(dir.join("out")).unwrap();
+    std::fs::remove_dir_all(dir.join("data")).unwrap();
+    let out = experiment(&[]);
+    assert!(
+        out.contains("train tat: not needed: every evaluation of its weights is archived"),
+        "{out}"
+    );
+    assert!(
+        out.contains("eval street gru seed 0: done (2 routes, archived)"),
+        "{out}"
+    );
+    assert!(
+        out.contains("2 trainings not needed, 2 evaluations from it, 0 records kept now"),
+        "{out}"
+    );
+    assert_eq!(
+        std::fs::read_to_string(dir.join("out/tables.md")).unwrap(),
+        md
+    );
+    assert!(!dir.join("out/runs").exists());
 }

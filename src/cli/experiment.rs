@@ -7,7 +7,10 @@
 use super::eval::EvalArgs;
 use super::train::TrainArgs;
 use super::{Cli, Command};
-use crate::experiment::spec::{shell_line, ModelSpec};
+use crate::eval::batch::BatchConfig;
+use crate::eval::provenance::Provenance;
+use crate::experiment::archive::{Archive, RunRecord, RUN_FORMAT};
+use crate::experiment::spec::{shell_line, EvaluationSpec, ModelSpec};
 use crate::experiment::{
     agent_for, eval_state, run_state, trained_dir_state, EvalState, Experiment, Report, RunState,
 };
@@ -76,6 +79,109 @@ impl Plan<'_> {
     fn run(&self) -> &str {
         self.trained.name.get_ref()
     }
+
+    /// The archived training of the run it drives, checked against this file's:
+    /// `None` without an archive, for a `dir` row, or when none is archived.
+    fn archived_run(
+        &self,
+        exp: &Experiment,
+        archive: Option<&Archive>,
+    ) -> anyhow::Result<Option<RunRecord>> {
+        let (Some(archive), Some(train)) = (archive, &self.train) else {
+            return Ok(None);
+        };
+        let line = shell_line("tat-sumo", &exp.train_args(self.trained));
+        Ok(archive.matching_run(self.run(), &line, &self.model, train)?)
+    }
+}
+
+/// One model's evaluation on one seed: its `eval` line, parsed and prepared.
+struct EvalCell {
+    argv: Vec<OsString>,
+    args: EvalArgs,
+    cfg: BatchConfig,
+}
+
+impl EvalCell {
+    fn new(
+        exp: &Experiment,
+        e: &EvaluationSpec,
+        name: &str,
+        agent: &str,
+        seed: u64,
+        jobs: Option<usize>,
+    ) -> anyhow::Result<EvalCell> {
+        let mut argv = exp.eval_args(e, name, agent, seed);
+        if let Some(j) = jobs {
+            // The command printed is the one run.
+            if let Some(i) = argv.iter().position(|a| a == "--jobs") {
+                argv[i + 1] = j.to_string().into();
+            }
+        }
+        let what = format!(
+            "evaluation {:?}, model {name:?}, seed {seed}",
+            e.name.get_ref()
+        );
+        let args = parse_eval(&argv, exp, &what)?;
+        let cfg = super::eval::prepare(&args).with_context(|| what.clone())?;
+        Ok(EvalCell { argv, args, cfg })
+    }
+
+    /// The provenance its records must have: the one `eval` writes now, the model's
+    /// digest that of the weights on disk or (`archived`: they are gone with their
+    /// machine) the archived training's.
+    fn provenance(&self, agent: &str, archived: Option<&RunRecord>) -> anyhow::Result<Provenance> {
+        Ok(match archived {
+            None => self.cfg.provenance(agent)?,
+            Some(run) => {
+                let mut cfg = self.cfg.clone();
+                cfg.model = None;
+                let mut p = cfg.provenance(agent)?;
+                p.model_sha256 = Some(run.model_sha256.clone());
+                p
+            }
+        })
+    }
+
+    fn total_routes(&self) -> usize {
+        self.cfg.routes.routes.len()
+    }
+}
+
+/// Whether every evaluation of `run`'s weights (its own and those of rows driving
+/// them) is done in the archive, checked against the archived training's digest.
+fn all_archived(
+    exp: &Experiment,
+    archive: &Archive,
+    plans: &[Plan],
+    agents: &BTreeMap<String, String>,
+    run: &RunRecord,
+    trained: &str,
+) -> anyhow::Result<bool> {
+    for e in &exp.spec.evaluations {
+        for m in exp.evaluated_models(e) {
+            let name = m.name.get_ref();
+            if plans.iter().all(|p| p.name() != name || p.run() != trained) {
+                continue;
+            }
+            let agent = &agents[name];
+            for &seed in &e.seeds {
+                let cell = EvalCell::new(exp, e, name, agent, seed, None)?;
+                let expected = cell.provenance(agent, Some(run))?;
+                let state = archive.eval_state(
+                    e.name.get_ref(),
+                    name,
+                    seed,
+                    &expected,
+                    cell.total_routes(),
+                )?;
+                if !matches!(state, EvalState::Done { .. }) {
+                    return Ok(false);
+                }
+            }
+        }
+    }
+    Ok(true)
 }
 
 /// What a run of the command did.
@@ -88,6 +194,12 @@ struct Tally {
     eval_resumed: usize,
     eval_done: usize,
     waiting: usize,
+    /// Trainings not run: every evaluation of their weights is archived.
+    train_archived: usize,
+    /// Evaluations found done in the archive (their folder is not here).
+    eval_archived: usize,
+    /// Records newly copied into the archive (evaluations and trainings).
+    archived_now: usize,
 }
 
 fn parse(argv: &[OsString]) -> Result<Command, clap::Error> {
@@ -202,6 +314,7 @@ pub fn run(args: ExperimentArgs) -> anyhow::Result<ExitCode> {
             )
         })
         .collect();
+    let archive = exp.archive();
     let selected = |name: &str| args.models.is_empty() || args.models.iter().any(|m| m == name);
     let stage = |s: Stage| args.stage.is_none() || args.stage == Some(s);
     let mut tally = Tally::default();
@@ -221,10 +334,23 @@ pub fn run(args: ExperimentArgs) -> anyhow::Result<ExitCode> {
             };
             let state = run_state(&exp.run_dir(name), &exp.model_dir(name), &p.model, train)?;
             let line = shell_line("tat-sumo", &exp.train_args(p.spec));
+            if !matches!(state, RunState::Done { .. }) {
+                if let (Some(a), Some(run)) = (&archive, p.archived_run(&exp, archive.as_ref())?) {
+                    if all_archived(&exp, a, &plans, &agents, &run, name)? {
+                        println!(
+                            "train {name}: not needed: every evaluation of its weights is archived ({})",
+                            a.dir.display()
+                        );
+                        tally.train_archived += 1;
+                        continue;
+                    }
+                }
+            }
             match state {
                 RunState::Done { epochs } => {
                     println!("train {name}: done ({epochs} epochs)");
                     tally.train_done += 1;
+                    tally.archived_now += archive_run(&exp, archive.as_ref(), p)? as usize;
                     continue;
                 }
                 RunState::Partial {
@@ -246,6 +372,7 @@ pub fn run(args: ExperimentArgs) -> anyhow::Result<ExitCode> {
                 let mut targs = parse_train(&exp, p.spec)?;
                 targs.resume = true;
                 super::train::run(targs).with_context(|| format!("training {name}"))?;
+                tally.archived_now += archive_run(&exp, archive.as_ref(), p)? as usize;
             }
         }
     }
@@ -268,30 +395,45 @@ pub fn run(args: ExperimentArgs) -> anyhow::Result<ExitCode> {
                     }
                     None => trained_dir_state(&exp.model_dir(name))?,
                 };
-                if !matches!(state, RunState::Done { .. }) {
+                let on_disk = matches!(state, RunState::Done { .. });
+                // Weights gone with their machine: their archived records may still do.
+                let archived_run = match on_disk {
+                    true => None,
+                    false => p.archived_run(&exp, archive.as_ref())?,
+                };
+                if !on_disk && archived_run.is_none() {
                     println!("eval {ename} {name}: waiting for its training ({state})");
                     tally.waiting += e.seeds.len();
                     continue;
                 }
                 let agent = &agents[name];
                 for &seed in &e.seeds {
-                    let mut argv = exp.eval_args(e, name, agent, seed);
-                    if let Some(j) = args.jobs {
-                        // The command printed is the one run.
-                        if let Some(i) = argv.iter().position(|a| a == "--jobs") {
-                            argv[i + 1] = j.to_string().into();
+                    let cell = EvalCell::new(&exp, e, name, agent, seed, args.jobs)?;
+                    let provenance = cell.provenance(agent, archived_run.as_ref())?;
+                    let line = shell_line("tat-sumo", &cell.argv);
+                    let total = cell.total_routes();
+                    let mut eargs = cell.args;
+                    let out_state = eval_state(&eargs.out, &provenance, total)?;
+                    if !matches!(out_state, EvalState::Done { .. }) {
+                        if let Some(a) = &archive {
+                            let archived = a.eval_state(ename, name, seed, &provenance, total)?;
+                            if let EvalState::Done { records } = archived {
+                                println!("eval {ename} {name} seed {seed}: done ({records} routes, archived)");
+                                tally.eval_done += 1;
+                                tally.eval_archived += 1;
+                                continue;
+                            }
+                        }
+                        if !on_disk {
+                            println!("eval {ename} {name} seed {seed}: waiting for its training ({state})");
+                            tally.waiting += 1;
+                            continue;
                         }
                     }
-                    let what = format!("evaluation {ename:?}, model {name:?}, seed {seed}");
-                    let mut eargs = parse_eval(&argv, &exp, &what)?;
-                    let cfg = super::eval::prepare(&eargs).with_context(|| what.clone())?;
-                    let provenance = cfg.provenance(agent)?;
-                    let line = shell_line("tat-sumo", &argv);
-                    match eval_state(&eargs.out, &provenance, cfg.routes.routes.len())? {
+                    match out_state {
                         EvalState::Done { records } => {
                             println!("eval {ename} {name} seed {seed}: done ({records} routes)");
                             tally.eval_done += 1;
-                            continue;
                         }
                         EvalState::Partial { records, total } => {
                             println!(
@@ -305,8 +447,16 @@ pub fn run(args: ExperimentArgs) -> anyhow::Result<ExitCode> {
                             tally.evaluated += 1;
                         }
                     }
-                    if !args.dry_run {
-                        super::eval::eval(eargs).with_context(|| what.clone())?;
+                    if args.dry_run {
+                        continue;
+                    }
+                    let out = eargs.out.clone();
+                    if !matches!(out_state, EvalState::Done { .. }) {
+                        let what = format!("evaluation {ename:?}, model {name:?}, seed {seed}");
+                        super::eval::eval(eargs).with_context(|| what)?;
+                    }
+                    if let Some(a) = &archive {
+                        tally.archived_now += a.store_eval(&out, ename, name, seed)? as usize;
                     }
                 }
             }
@@ -341,7 +491,7 @@ pub fn run(args: ExperimentArgs) -> anyhow::Result<ExitCode> {
 
     let verb = if args.dry_run { "to do" } else { "done now" };
     println!(
-        "experiment {}: training {verb}: {} new, {} resumed, {} already done; evaluations {verb}: {} new, {} resumed, {} already done, {} waiting for training{}",
+        "experiment {}: training {verb}: {} new, {} resumed, {} already done; evaluations {verb}: {} new, {} resumed, {} already done, {} waiting for training{}{}",
         args.file.display(),
         tally.trained,
         tally.resumed,
@@ -350,11 +500,40 @@ pub fn run(args: ExperimentArgs) -> anyhow::Result<ExitCode> {
         tally.eval_resumed,
         tally.eval_done,
         tally.waiting,
+        archive
+            .as_ref()
+            .map(|a| format!(
+                "; archive {}: {} trainings not needed, {} evaluations from it, {} records kept now",
+                a.dir.display(),
+                tally.train_archived,
+                tally.eval_archived,
+                tally.archived_now
+            ))
+            .unwrap_or_default(),
         tables
             .map(|t| format!("; tables: {}", t.display()))
             .unwrap_or_default()
     );
     Ok(ExitCode::SUCCESS)
+}
+
+/// Keep a finished training's record in the archive (a row that trains; none for
+/// one on another's weights or a `dir`). Returns whether anything was written.
+fn archive_run(exp: &Experiment, archive: Option<&Archive>, p: &Plan) -> anyhow::Result<bool> {
+    let (Some(archive), Some(train)) = (archive, &p.train) else {
+        return Ok(false);
+    };
+    let name = p.run();
+    let (_, epochs) = crate::train::finished_epochs(&exp.run_dir(name))?;
+    let record = RunRecord {
+        format: RUN_FORMAT.into(),
+        command: shell_line("tat-sumo", &exp.train_args(p.trained)),
+        model: p.model.clone(),
+        train: train.clone(),
+        model_sha256: crate::eval::provenance::model_sha256(&exp.model_dir(name))?,
+        epochs,
+    };
+    Ok(archive.store_run(name, &record)?)
 }
 
 fn write_atomic(path: &Path, text: &str) -> anyhow::Result<()> {

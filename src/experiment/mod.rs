@@ -9,11 +9,14 @@
 //!   evaluations' folders; folders made from other settings are refused.
 //! - [`stats`]: the seeded bootstrap over route × seed, paired differences, verdicts.
 //! - [`report`]: the tables (`tables.md`, `tables.json`) from the results folders.
+//! - [`archive`]: the records the tables are made from, kept in a folder for git so
+//!   they outlive the machine (weights and datasets are not kept).
 //! - [`compare`]: any two agents' `eval` folders, paired (`tat-sumo compare`).
 //!
 //! The commands themselves run in `cli::experiment`, through `train` and `eval`'s own
 //! code, so an experiment's runs are exactly what its printed commands make.
 
+pub mod archive;
 pub mod compare;
 pub mod report;
 pub mod spec;
@@ -86,6 +89,8 @@ pub enum ExperimentError {
     },
     #[error("{what}")]
     Unpaired { what: String },
+    #[error("{}: {problem}", path.display())]
+    Archive { path: PathBuf, problem: String },
     #[error("{}: no {file} (expected a trained model directory)", dir.display())]
     NotAModel { dir: PathBuf, file: &'static str },
     #[error(transparent)]

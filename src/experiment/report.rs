@@ -157,12 +157,16 @@ pub fn load_cell(exp: &Experiment, evaluation: &str, model: &str) -> Result<Cell
         routes_sha256: None,
         dir: None,
     };
+    let archive = exp.archive();
     for &seed in &e.seeds {
-        let dir = exp.eval_dir(evaluation, model, seed);
-        let path = dir.join("results.json");
-        if !path.exists() {
+        // The evaluation's own folder, else its archived records.
+        let Some(dir) = std::iter::once(exp.eval_dir(evaluation, model, seed))
+            .chain(archive.iter().map(|a| a.eval_dir(evaluation, model, seed)))
+            .find(|d| d.join("results.json").exists())
+        else {
             continue;
-        }
+        };
+        let path = dir.join("results.json");
         let results = Results::read(&path)?;
         let prov = Provenance::read(&dir)?.ok_or_else(|| ExperimentError::Unpaired {
             what: format!("{}: results.json without provenance.json", dir.display()),
@@ -373,10 +377,19 @@ impl Report {
             claims.push(result);
         }
         let mut runs = Vec::new();
+        let archive = exp.archive();
         for m in exp.spec.models.iter().filter(|m| m.trains()) {
-            let (done, rows) = crate::train::finished_epochs(&exp.run_dir(m.name.get_ref()))?;
+            let name = m.name.get_ref();
+            let (mut done, mut rows) = crate::train::finished_epochs(&exp.run_dir(name))?;
+            // A run gone with its machine: its archived epochs.
+            if done == 0 {
+                if let Some(r) = archive.as_ref().map(|a| a.run(name)).transpose()?.flatten() {
+                    done = r.epochs.len();
+                    rows = r.epochs;
+                }
+            }
             runs.push(RunSummary {
-                model: m.name.get_ref().clone(),
+                model: name.clone(),
                 epochs_done: done,
                 epochs: exp.spec.budget.epochs,
                 best_val_ade: rows

@@ -26,6 +26,10 @@ pub struct ExperimentFile {
     pub root: PathBuf,
     /// Where runs, evaluations and tables go.
     pub out: PathBuf,
+    /// A folder for git where the records the tables are made from are kept
+    /// ([`super::archive`]): the tables outlive the machine that made them.
+    #[serde(default)]
+    pub archive: Option<PathBuf>,
     /// The heading of the tables' markdown.
     #[serde(default = "default_title")]
     pub title: String,
@@ -756,6 +760,13 @@ impl Experiment {
 
     pub fn out_dir(&self) -> PathBuf {
         self.resolve(&self.spec.out)
+    }
+
+    /// The archive, if the file keeps one.
+    pub fn archive(&self) -> Option<super::archive::Archive> {
+        self.spec.archive.as_ref().map(|d| super::archive::Archive {
+            dir: self.resolve(d),
+        })
     }
 
     pub fn model(&self, name: &str) -> Option<&ModelSpec> {
