@@ -190,9 +190,8 @@ fn train_resume_and_drive_with_the_model() {
     // Fine-tuned from the shipped model (`--init`): at learning rate 0 every trained
     // parameter stays the shipped one (the batch norms' running statistics move, as
     // in any training epoch); train.json says where it started. Another architecture
-    // is refused by name.
-    let tuned = tmp.path().join("tuned");
-    let init_train = |decoder: &str| {
+    // is refused by name; the driving-state heads may be added (they start fresh).
+    let init_train = |decoder: &str, extra: &[&str], tuned: &Path| {
         let mut c = tat_sumo();
         c.args([
             "train",
@@ -205,51 +204,79 @@ fn train_resume_and_drive_with_the_model() {
             "0",
         ])
         .args(["--max-train-samples", "8", "--validation-share", "0"])
+        .args(extra)
         .args(["--decoder", decoder, "--init"])
         .arg(&shipped)
         .arg("--data")
         .arg(&data)
         .arg("--out")
-        .arg(&tuned);
+        .arg(tuned);
         c.output().unwrap()
     };
-    let out = init_train("gru");
+    let tuned = tmp.path().join("tuned");
+    let out = init_train("gru", &[], &tuned);
     assert!(!out.status.success());
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(
         err.contains("--init") && err.contains("is not the model being trained"),
         "{err}"
     );
-    let out = init_train("tat-ct");
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
     let weights = |d: &Path| {
         candle_core::safetensors::load(d.join("model.safetensors"), &candle_core::Device::Cpu)
             .unwrap()
     };
-    let (from, after) = (weights(&shipped), weights(&tuned));
-    let mut compared = 0;
-    for (name, t) in &from {
-        if name.contains("running_") || name.ends_with("num_batches_tracked") {
-            continue;
+    // Every trained tensor of `shipped` is in `tuned`, unchanged; the names `tuned`
+    // has beyond them.
+    let unchanged = |tuned: &Path| {
+        let (from, after) = (weights(&shipped), weights(tuned));
+        let mut compared = 0;
+        for (name, t) in &from {
+            if name.contains("running_") || name.ends_with("num_batches_tracked") {
+                continue;
+            }
+            let a = t
+                .to_dtype(candle_core::DType::F32)
+                .unwrap()
+                .flatten_all()
+                .unwrap();
+            let b = after[name].flatten_all().unwrap();
+            assert_eq!(
+                a.to_vec1::<f32>().unwrap(),
+                b.to_vec1::<f32>().unwrap(),
+                "{name}"
+            );
+            compared += 1;
         }
-        let a = t
-            .to_dtype(candle_core::DType::F32)
-            .unwrap()
-            .flatten_all()
-            .unwrap();
-        let b = after[name].flatten_all().unwrap();
-        assert_eq!(
-            a.to_vec1::<f32>().unwrap(),
-            b.to_vec1::<f32>().unwrap(),
-            "{name}"
+        assert!(compared > 100, "{compared} tensors");
+        let mut more: Vec<String> = after
+            .keys()
+            .filter(|k| !from.contains_key(*k))
+            .cloned()
+            .collect();
+        more.sort();
+        more
+    };
+    for (extra, tuned, new_tensors) in [
+        (&[][..], &tuned, &[][..]),
+        (
+            &["--heads"][..],
+            &tmp.path().join("tuned-heads"),
+            &[
+                "heads.hidden.bias",
+                "heads.hidden.weight",
+                "heads.output.bias",
+                "heads.output.weight",
+            ][..],
+        ),
+    ] {
+        let out = init_train("tat-ct", extra, tuned);
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
         );
-        compared += 1;
+        assert_eq!(unchanged(tuned), new_tensors, "{extra:?}");
     }
-    assert!(compared > 100, "{compared} tensors");
     let settings = std::fs::read_to_string(tuned.join("train.json")).unwrap();
     assert!(settings.contains("\"init\""), "{settings}");
 

@@ -130,6 +130,24 @@ pub fn save_weights_f16(path: &Path, varmap: &VarMap) -> Result<(), ModelError> 
 /// Sets every variable of `varmap` from a safetensors file whose keys match exactly
 /// (see the module docs); values are converted to each variable's dtype and device.
 pub fn load_weights(path: &Path, varmap: &VarMap) -> Result<(), ModelError> {
+    load_weights_but(path, varmap, None)
+}
+
+/// [`load_weights`], except that the variables named under `fresh` (`heads`: parts
+/// the file's model did not have) may be missing from the file and then keep their
+/// initial values. A fine-tune that adds the driving-state heads starts from a model
+/// without them this way.
+pub fn load_weights_but(
+    path: &Path,
+    varmap: &VarMap,
+    fresh: Option<&str>,
+) -> Result<(), ModelError> {
+    let is_fresh = |name: &str| {
+        fresh.is_some_and(|f| {
+            name.strip_prefix(f)
+                .is_some_and(|rest| rest.starts_with('.'))
+        })
+    };
     let data = varmap.data().lock().unwrap_or_else(|e| e.into_inner());
     let device = data
         .values()
@@ -150,6 +168,7 @@ pub fn load_weights(path: &Path, varmap: &VarMap) -> Result<(), ModelError> {
     let in_model: BTreeSet<&str> = data.keys().map(String::as_str).collect();
     let missing: Vec<String> = in_model
         .difference(&in_file)
+        .filter(|s| !is_fresh(s))
         .map(|s| s.to_string())
         .collect();
     let unexpected: Vec<String> = in_file
@@ -165,7 +184,10 @@ pub fn load_weights(path: &Path, varmap: &VarMap) -> Result<(), ModelError> {
     }
     // Check every shape before setting anything, so a failed load changes nothing;
     // in name order, so that the error is the same every time.
-    let sorted: BTreeMap<&String, &Var> = data.iter().collect();
+    let sorted: BTreeMap<&String, &Var> = data
+        .iter()
+        .filter(|(n, _)| tensors.contains_key(*n))
+        .collect();
     for (name, var) in sorted {
         let t = &tensors[name];
         if t.dims() != var.dims() {
@@ -177,7 +199,7 @@ pub fn load_weights(path: &Path, varmap: &VarMap) -> Result<(), ModelError> {
             });
         }
     }
-    for (name, var) in data.iter() {
+    for (name, var) in data.iter().filter(|(n, _)| tensors.contains_key(*n)) {
         var.set(
             &tensors[name]
                 .to_dtype(var.dtype())?

@@ -635,23 +635,36 @@ pub fn train(
 }
 
 /// Sets `varmap` to the weights of the model in `dir` (`--init`), whose config must be
-/// `model_cfg`: a fine-tune of another architecture would fail on the first missing
-/// tensor, and this names the cause instead.
+/// `model_cfg`, or `model_cfg` without its driving-state heads (`--heads` added to a
+/// model trained without: every other weight is loaded, the heads start from their
+/// seeded initialisation). A fine-tune of another architecture would fail on the
+/// first missing tensor, and this names the cause instead.
 fn load_init(
     dir: &Path,
     model_cfg: &ModelConfig,
     varmap: &candle_nn::VarMap,
 ) -> Result<(), TrainError> {
-    use crate::model::weights::{read_config, CONFIG_FILE, WEIGHTS_FILE};
+    use crate::model::config::HeadsConfig;
+    use crate::model::weights::{load_weights_but, read_config, CONFIG_FILE, WEIGHTS_FILE};
     let init_cfg = read_config(&dir.join(CONFIG_FILE))?;
-    if &init_cfg != model_cfg {
+    let heads_added = init_cfg.heads == HeadsConfig::default()
+        && ModelConfig {
+            heads: model_cfg.heads.clone(),
+            ..init_cfg.clone()
+        } == *model_cfg;
+    if &init_cfg != model_cfg && !heads_added {
         return Err(TrainError::Bad(format!(
             "--init {}: its config.json is not the model being trained (decoder, backbone, \
-             sizes and heads must be the same; train with the flags it was trained with)",
+             sizes and heads must be the same, or heads added to a model without them; \
+             train with the flags it was trained with)",
             dir.display()
         )));
     }
-    load_weights(&dir.join(WEIGHTS_FILE), varmap)?;
+    let fresh = (&init_cfg != model_cfg).then_some("heads");
+    if fresh.is_some() {
+        tracing::info!("--init has no driving-state heads: they start fresh");
+    }
+    load_weights_but(&dir.join(WEIGHTS_FILE), varmap, fresh)?;
     Ok(())
 }
 
