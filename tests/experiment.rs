@@ -113,11 +113,14 @@ fn a_tiny_experiment_trains_drives_writes_tables_resumes_and_then_skips_everythi
     std::fs::write(dir.join("tiny.toml"), TINY).unwrap();
     let file = dir.join("exp.toml");
     std::fs::write(&file, EXPERIMENT).unwrap();
-    ok(tat_sumo()
-        .args(["collect", "--no-traffic", "--events-per-km", "0", "--out"])
-        .arg(dir.join("data"))
-        .arg("--routes")
-        .arg(dir.join("routes.xml")));
+    let collect = || {
+        ok(tat_sumo()
+            .args(["collect", "--no-traffic", "--events-per-km", "0", "--out"])
+            .arg(dir.join("data"))
+            .arg("--routes")
+            .arg(dir.join("routes.xml")))
+    };
+    collect();
     let experiment = |more: &[&str]| ok(tat_sumo().arg("experiment").arg(&file).args(more));
 
     // Training only: both models, the merged config in each run's config.json.
@@ -300,4 +303,40 @@ fn a_tiny_experiment_trains_drives_writes_tables_resumes_and_then_skips_everythi
         md
     );
     assert!(!dir.join("out/runs").exists());
+
+    // The next session adds a seed. gru must train again (its data collected again
+    // by the same command) and come out with the same weights, so its archived seed 0
+    // still counts; only seed 1 is driven. (tat's archived weights are those of the
+    // doctored checkpoint above, its second epoch trained twice, which no fresh
+    // training makes: its records would be refused as another model's.)
+    collect();
+    std::fs::write(&file, EXPERIMENT.replace("seeds = [0]", "seeds = [0, 1]")).unwrap();
+    let out = experiment(&["--model", "gru"]);
+    assert!(
+        out.contains("training done now: 1 new, 0 resumed, 0 already done"),
+        "{out}"
+    );
+    assert!(
+        out.contains("eval street gru seed 0: done (2 routes, archived)"),
+        "{out}"
+    );
+    assert!(
+        out.contains("evaluations done now: 1 new, 0 resumed, 1 already done"),
+        "{out}"
+    );
+    assert!(dir
+        .join("records/evals/street/gru/seed-1/results.json")
+        .is_file());
+    let refused = tat_sumo()
+        .arg("experiment")
+        .arg(&file)
+        .args(["--model", "tat"])
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&refused.stderr);
+    assert!(!refused.status.success(), "{err}");
+    assert!(
+        err.contains("records/evals/street/tat/seed-0") && err.contains("model:"),
+        "{err}"
+    );
 }

@@ -59,7 +59,7 @@ fn train_resume_and_drive_with_the_model() {
         .arg("--routes")
         .arg(one_route(tmp.path())));
     let model = tmp.path().join("model");
-    let train = |epochs: &str, resume: bool| {
+    let train_into = |epochs: &str, resume: bool, out: &Path| {
         let mut c = tat_sumo();
         c.args(["train", "--quiet", "--epochs", epochs, "--batch-size", "4"])
             .args([
@@ -73,12 +73,13 @@ fn train_resume_and_drive_with_the_model() {
             .arg("--data")
             .arg(&data)
             .arg("--out")
-            .arg(&model);
+            .arg(out);
         if resume {
             c.arg("--resume");
         }
         ok(&mut c)
     };
+    let train = |epochs: &str, resume: bool| train_into(epochs, resume, &model);
     let out = train("2", false);
     assert!(out.contains("epoch 2:"), "{out}");
     for f in [
@@ -105,6 +106,19 @@ fn train_resume_and_drive_with_the_model() {
     let csv = std::fs::read_to_string(model.join("metrics.csv")).unwrap();
     assert_eq!(csv.lines().skip(1).count(), 3);
     assert!(csv.lines().nth(1).unwrap() == rows[0]);
+    // Resumed bit for bit: the optimizer's moments and the dropout stream are kept,
+    // so 1 epoch and 1 more resumed (on a 2-epoch budget: the same learning rates)
+    // are the same weights as 2 never stopped.
+    let (stopped, straight) = (tmp.path().join("stopped"), tmp.path().join("straight"));
+    train_into("1", false, &stopped);
+    assert!(stopped.join("optimizer.safetensors").is_file());
+    train_into("2", true, &stopped);
+    train_into("2", false, &straight);
+    assert!(
+        std::fs::read(stopped.join("model.safetensors")).unwrap()
+            == std::fs::read(straight.join("model.safetensors")).unwrap(),
+        "a resumed run's weights differ from an uninterrupted one's"
+    );
     // The rig beside the weights is the model's input size.
     let rig: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(model.join("rig.json")).unwrap()).unwrap();

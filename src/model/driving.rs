@@ -257,6 +257,17 @@ impl DrivingModel {
         *rng = SplitMix64::new(seed ^ 0xD809_0D7E_0F5E_ED00);
     }
 
+    /// Where the dropout masks' random stream stands: a checkpoint keeps it, so a
+    /// resumed training draws the masks an uninterrupted one would.
+    pub fn dropout_state(&self) -> u64 {
+        self.rng.lock().unwrap_or_else(|e| e.into_inner()).state()
+    }
+
+    /// Put the dropout stream where [`Self::dropout_state`] found it.
+    pub fn set_dropout_state(&self, state: u64) {
+        *self.rng.lock().unwrap_or_else(|e| e.into_inner()) = SplitMix64::new(state);
+    }
+
     /// Runs the model. Checks every input it needs against the config first; an
     /// input it does not need is ignored.
     pub fn forward(&self, inputs: &ModelInputs, mode: Mode) -> Result<Prediction, ModelError> {

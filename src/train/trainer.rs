@@ -153,7 +153,25 @@ struct Checkpoint {
     /// The best epoch's validation ADE (its training loss without a validation split).
     #[serde(deserialize_with = "null_as_nan")]
     best_val_ade: f64,
+    /// Where the dropout stream and the optimizer stood after the last finished epoch
+    /// (the moments in [`OPTIMIZER_FILE`]): a resumed run goes on bit for bit as one
+    /// never stopped. Absent in checkpoints from before it was kept; such a run
+    /// resumes with fresh moments and a fresh stream.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    resume: Option<ResumeState>,
 }
+
+#[derive(Clone, Copy, Debug, Serialize, Deserialize)]
+struct ResumeState {
+    /// [`DrivingModel::dropout_state`].
+    dropout: u64,
+    /// AdamW's step count.
+    optimizer_steps: usize,
+}
+
+/// The optimizer's moments beside a run's weights: one `[2, n]` tensor (m, v) per
+/// parameter, under the parameter's name.
+pub const OPTIMIZER_FILE: &str = "optimizer.safetensors";
 
 /// JSON has no NaN or infinity (serde_json writes `null`): read `null` back as NaN.
 fn null_as_nan<'de, D: serde::Deserializer<'de>>(d: D) -> Result<f64, D::Error> {
@@ -482,6 +500,7 @@ pub fn train(
         epochs_done: 0,
         rows: Vec::new(),
         best_val_ade: f64::INFINITY,
+        resume: None,
     };
     if resume && ckpt_path.exists() {
         let text = std::fs::read_to_string(&ckpt_path).map_err(io(&ckpt_path))?;
@@ -503,6 +522,32 @@ pub fn train(
             ..ParamsAdamW::default()
         },
     )?;
+    let names: std::collections::HashMap<candle_core::TensorId, String> = {
+        let data = varmap.data().lock().unwrap_or_else(|e| e.into_inner());
+        data.iter().map(|(n, v)| (v.id(), n.clone())).collect()
+    };
+    let name_of = |v: &candle_core::Var| names.get(&v.id()).cloned().unwrap_or_default();
+    if ckpt.epochs_done > 0 {
+        match ckpt.resume {
+            Some(state) => {
+                let path = out.join(OPTIMIZER_FILE);
+                let moments = candle_core::safetensors::load(&path, &device)
+                    .map_err(|e| TrainError::Bad(format!("{}: {e}", path.display())))?;
+                opt.restore(
+                    state.optimizer_steps,
+                    |v| moments.get(&name_of(v)).cloned(),
+                    name_of,
+                )
+                .map_err(|e| TrainError::Bad(format!("{}: {e}", path.display())))?;
+                model.set_dropout_state(state.dropout);
+            }
+            None => tracing::warn!(
+                "{}: no optimizer state (a run from before it was kept): resuming with \
+                 fresh moments, so not bit for bit as an uninterrupted run",
+                ckpt_path.display()
+            ),
+        }
+    }
     for epoch in ckpt.epochs_done..cfg.epochs {
         let start = Instant::now();
         let lr = cfg.lr_at(epoch);
@@ -621,6 +666,11 @@ pub fn train(
             save(&out.join("best"), model_cfg, &varmap)?;
             write_rig(&out.join("best"), train_set.rig())?;
         }
+        save_optimizer(&out.join(OPTIMIZER_FILE), &opt, &name_of)?;
+        ckpt.resume = Some(ResumeState {
+            dropout: model.dropout_state(),
+            optimizer_steps: opt.steps(),
+        });
         ckpt.rows.push(row);
         ckpt.epochs_done = epoch + 1;
         write_metrics(out, &ckpt.rows)?;
@@ -634,6 +684,23 @@ pub fn train(
     Ok(ckpt.rows)
 }
 
+/// Writes the optimizer's moments (through a temporary file: a reader never sees
+/// half of it).
+fn save_optimizer(
+    path: &Path,
+    opt: &AdamW,
+    name_of: &dyn Fn(&candle_core::Var) -> String,
+) -> Result<(), TrainError> {
+    let tensors: std::collections::HashMap<String, Tensor> = opt
+        .moments()
+        .map(|(v, m)| (name_of(v), m.clone()))
+        .collect();
+    let tmp = path.with_extension("safetensors.tmp");
+    candle_core::safetensors::save(&tensors, &tmp)
+        .map_err(|e| TrainError::Bad(format!("{}: {e}", tmp.display())))?;
+    std::fs::rename(&tmp, path).map_err(io(path))
+}
+
 /// Sets `varmap` to the weights of the model in `dir` (`--init`), whose config must be
 /// `model_cfg`, or `model_cfg` without its driving-state heads (`--heads` added to a
 /// model trained without: every other weight is loaded, the heads start from their
@@ -644,7 +711,6 @@ fn load_init(
     model_cfg: &ModelConfig,
     varmap: &candle_nn::VarMap,
 ) -> Result<(), TrainError> {
-    use crate::model::config::HeadsConfig;
     use crate::model::weights::{load_weights_but, read_config, CONFIG_FILE, WEIGHTS_FILE};
     let init_cfg = read_config(&dir.join(CONFIG_FILE))?;
     let heads_added = init_cfg.heads == HeadsConfig::default()

@@ -30,6 +30,47 @@ pub struct AdamW {
 
 const CHUNK: usize = 1 << 14;
 
+impl AdamW {
+    /// Steps taken so far (t of the bias corrections).
+    pub fn steps(&self) -> usize {
+        self.step_t
+    }
+
+    /// Each parameter with its moments `[2, n]` (m, then v): what a checkpoint keeps
+    /// beside the weights, so that a resumed training goes on exactly as one that was
+    /// never stopped (fresh moments would restart Adam's warm-up).
+    pub fn moments(&self) -> impl Iterator<Item = (&Var, &Tensor)> {
+        self.slots.iter().map(|s| (&s.var, s.moments.as_tensor()))
+    }
+
+    /// Restore a checkpoint's state: `steps` and each parameter's moments from
+    /// `moments_of` (`None`: that parameter's are missing, an error naming it by
+    /// `name_of`).
+    pub fn restore(
+        &mut self,
+        steps: usize,
+        moments_of: impl Fn(&Var) -> Option<Tensor>,
+        name_of: impl Fn(&Var) -> String,
+    ) -> Result<()> {
+        for slot in &self.slots {
+            let Some(t) = moments_of(&slot.var) else {
+                candle_core::bail!("no optimizer moments for {}", name_of(&slot.var))
+            };
+            if t.dims() != slot.moments.dims() {
+                candle_core::bail!(
+                    "optimizer moments for {}: shape {:?}, expected {:?}",
+                    name_of(&slot.var),
+                    t.dims(),
+                    slot.moments.dims()
+                )
+            }
+            slot.moments.set(&t.to_dtype(slot.moments.dtype())?)?;
+        }
+        self.step_t = steps;
+        Ok(())
+    }
+}
+
 fn slice_mut<'a>(s: &'a mut CpuStorage, l: &Layout, what: &str) -> Result<&'a mut [f32]> {
     let (a, b) = l
         .contiguous_offsets()
