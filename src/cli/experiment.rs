@@ -2,7 +2,9 @@
 //! budget, evaluate each on the same routes and seeds, and write the tables. Every
 //! part is a `tat-sumo train` or `tat-sumo eval` command line, parsed and run by those
 //! commands' own code; what is done is skipped, what is half done resumed
-//! (`--resume`), and folders made from other settings are refused.
+//! (`--resume`), and folders made from other settings are refused. With an archive
+//! ([`crate::experiment::archive`]) each finished part is also kept there, and what
+//! the archive holds counts as done where its folders are gone.
 
 use super::eval::EvalArgs;
 use super::train::TrainArgs;
