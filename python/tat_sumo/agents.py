@@ -58,7 +58,7 @@ class Expert(BuiltinAgent):
 
 
 class TAT(BuiltinAgent):
-    """TAT: the shipped default (``models/tat``, TAT-CT fine-tuned with a DAgger round)
+    """TAT: the shipped default (``models/tat``, TAT-CT fine-tuned with two DAgger rounds)
     or the TAT-CT model folder ``model`` (the paper's: ``models/tat-ct``)."""
 
     def __init__(self, model=None, creep=True):

@@ -16,8 +16,8 @@ pub const MODEL_EVERY_TICKS: u64 = 2;
 pub enum AgentKind {
     /// The privileged rule-based expert.
     Expert,
-    /// The shipped TAT agent (`models/tat`), the default: TAT-CT fine-tuned on a round
-    /// of its own states with the expert's labels (DAgger; `models/README.md`).
+    /// The shipped TAT agent (`models/tat`), the default: TAT-CT fine-tuned on two
+    /// rounds of its own states with the expert's labels (DAgger; `models/README.md`).
     Tat,
     /// A TAT-CT model; without `--model`, the paper's (`models/tat-ct`).
     TatCt,

@@ -13,7 +13,7 @@ use std::path::{Path, PathBuf};
 #[derive(Debug, Args)]
 pub struct AgentArgs {
     /// The agent: a trained model — `tat` (the shipped default, `models/tat`: TAT-CT
-    /// fine-tuned with a DAgger round), `tat-ct` (the paper's, `models/tat-ct`),
+    /// fine-tuned with two DAgger rounds), `tat-ct` (the paper's, `models/tat-ct`),
     /// `tat-rt`, `tet`, `gru` (the shipped GRU baseline, `models/gru`), `cilrs` — or
     /// `expert` (the privileged rule-based driver).
     #[arg(long, value_enum, default_value_t = AgentKind::Tat)]
