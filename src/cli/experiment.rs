@@ -135,13 +135,9 @@ impl EvalCell {
     fn provenance(&self, agent: &str, archived: Option<&RunRecord>) -> anyhow::Result<Provenance> {
         Ok(match archived {
             None => self.cfg.provenance(agent)?,
-            Some(run) => {
-                let mut cfg = self.cfg.clone();
-                cfg.model = None;
-                let mut p = cfg.provenance(agent)?;
-                p.model_sha256 = Some(run.model_sha256.clone());
-                p
-            }
+            Some(run) => self
+                .cfg
+                .provenance_with_model(agent, Some(run.model_sha256.clone()))?,
         })
     }
 

@@ -156,6 +156,17 @@ pub enum BatchError {
 impl BatchConfig {
     /// What this batch is made from, with the agent's name.
     pub fn provenance(&self, agent: &str) -> Result<Provenance, ProvenanceError> {
+        let model = self.model.as_deref().map(model_sha256).transpose()?;
+        self.provenance_with_model(agent, model)
+    }
+
+    /// [`Self::provenance`] with the model's digest given (`None`: no model), for
+    /// weights that are not on disk (an experiment's archived training).
+    pub fn provenance_with_model(
+        &self,
+        agent: &str,
+        model_sha256: Option<String>,
+    ) -> Result<Provenance, ProvenanceError> {
         let digest_or_none = |p: Option<&Path>| match p {
             Some(p) => file_sha256(p),
             None => Ok("none".to_string()),
@@ -173,7 +184,7 @@ impl BatchConfig {
             net: self.net_path.display().to_string(),
             net_sha256: file_sha256(&self.net_path)?,
             agent: agent.to_string(),
-            model_sha256: self.model.as_deref().map(model_sha256).transpose()?,
+            model_sha256,
             seed: self.episode.seed,
             traffic: self.episode.traffic.as_ref().map(|t| TrafficRecord {
                 vehicles: t.vehicles,
